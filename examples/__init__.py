@@ -1,0 +1,1 @@
+"""mpsph validation cases (installed as ``mpsph.examples``); run with ``mpsph run NAME``."""

@@ -1,0 +1,167 @@
+"""Base class of mpsph validation cases: options, history, blow-up guard, results.json."""
+import json
+import os
+import time
+
+import numpy as np
+from pysph.solver.application import Application
+
+from mpsph.validate import ParameterError, check_range
+
+
+class BlowUpError(RuntimeError):
+    """The simulation produced non-finite or runaway values."""
+
+
+def backend_name(options):
+    if getattr(options, 'with_cuda', False):
+        return 'cuda'
+    if getattr(options, 'with_opencl', False):
+        return 'opencl'
+    return 'cython-openmp' if getattr(options, 'with_openmp', False) else 'cython'
+
+
+class MpsphCase(Application):
+    """A validation case.
+
+    Subclasses set ``case_name``, ``title``, ``runtime`` (for ``mpsph run --list``),
+    ``nx_default``, ``nx_help`` and ``nx_range``, and implement
+    ``add_case_options``, ``consume_case_options``, ``create_scheme``,
+    ``create_particles``, and ``evaluate(history, last)`` which returns
+    ``(metrics, reference, errors)``.
+    """
+
+    case_name = None
+    title = ''
+    runtime = ''
+    nx_default = 20
+    nx_help = 'particles across the characteristic length'
+    nx_range = (4, 2000)
+    history_every = 10
+
+    # -- options ---------------------------------------------------------
+    def add_user_options(self, group):
+        group.add_argument('--nx', type=int, default=self.nx_default,
+                           help=f'Resolution: {self.nx_help} '
+                                f'(default {self.nx_default}).')
+        self.add_case_options(group)
+
+    def add_case_options(self, group):
+        pass
+
+    def consume_user_options(self):
+        lo, hi = self.nx_range
+        self.nx = int(check_range('nx', self.options.nx, lo=lo, hi=hi))
+        self.consume_case_options()
+
+    def consume_case_options(self):
+        pass
+
+    def case_parameters(self):
+        """Physical and numerical parameters written to results.json."""
+        return {'nx': self.nx}
+
+    # -- running ---------------------------------------------------------
+    def _history_arrays(self):
+        return [pa for pa in self.particles if pa.name in self.scheme.fluids]
+
+    def post_step(self, solver):
+        if solver.count % self.history_every:
+            return
+        self.record_history(solver)
+
+    def record_history(self, solver):
+        rec = {'t': float(solver.t), 'step': int(solver.count)}
+        umax = 0.0
+        mom = np.zeros(3)
+        mabs = 0.0
+        S = 0.0
+        for pa in self._history_arrays():
+            if pa.gpu is not None:
+                pa.gpu.pull('u', 'v', 'w', 'm', 'tag')
+            real = pa.tag == 0
+            u, v, w, m = pa.u[real], pa.v[real], pa.w[real], pa.m[real]
+            speed = np.sqrt(u * u + v * v + w * w)
+            if not np.all(np.isfinite(speed)):
+                self._blow_up(solver, f"non-finite velocity in '{pa.name}'")
+            umax = max(umax, float(speed.max()) if speed.size else 0.0)
+            mom += [np.sum(m * u), np.sum(m * v), np.sum(m * w)]
+            mabs += float(np.sum(m * speed))
+            if 'S' in pa.constants:
+                S += float(pa.S[0])
+        cmax = max(p.c0 for p in self.scheme.phases)
+        if umax > cmax:
+            self._blow_up(solver, f'max |u| = {umax:.3g} exceeds the sound speed {cmax:.3g}')
+        rec.update(umax=umax, momentum=mom.tolist(), momentum_abs=mabs, S=S)
+        rec.update(self.extra_history(solver))
+        self.history.append(rec)
+
+    def extra_history(self, solver):
+        return {}
+
+    def _blow_up(self, solver, why):
+        self._save_history()
+        files = sorted(f for f in os.listdir(self.output_dir)
+                       if f.endswith(('.hdf5', '.npz')))
+        last = files[-2] if len(files) > 1 else (files[-1] if files else 'none')
+        raise BlowUpError(
+            f"mpsph: {self.case_name} blew up at t = {solver.t:.6g} "
+            f"(step {solver.count}): {why}. Last good output: "
+            f"{os.path.join(self.output_dir, last)}")
+
+    def setup(self, argv=None):
+        self.history = []
+        super().setup(argv)
+
+    def solve(self):
+        self.record_history(self.solver)
+        t0 = time.perf_counter()
+        super().solve()
+        self.wall_time = time.perf_counter() - t0
+        if self.solver.count % self.history_every:
+            self.record_history(self.solver)
+        self._save_history()
+
+    def _save_history(self):
+        info = {'history': self.history, 'steps': int(self.solver.count),
+                'wall_time_s': getattr(self, 'wall_time', None),
+                'dt': float(self.solver.dt),
+                'backend': backend_name(self.options),
+                'particles': {pa.name: int(np.sum(pa.tag == 0))
+                              for pa in self.particles},
+                'parameters': self.case_parameters()}
+        with open(os.path.join(self.output_dir, 'history.json'), 'w') as f:
+            json.dump(info, f)
+
+    # -- post-processing -------------------------------------------------
+    def evaluate(self, run, last):
+        raise NotImplementedError
+
+    def post_process(self, info_fname):
+        from pysph.solver.utils import load
+        self.read_info(info_fname)
+        with open(os.path.join(self.output_dir, 'history.json')) as f:
+            run = json.load(f)
+        last = load(self.output_files[-1]) if self.output_files else None
+        metrics, reference, errors = self.evaluate(run, last)
+        results = {
+            'case': self.case_name,
+            'parameters': run['parameters'],
+            'particles': run['particles'],
+            'steps': run['steps'],
+            'wall_time_s': run['wall_time_s'],
+            'time_per_step_s': (run['wall_time_s'] / max(run['steps'], 1)
+                                if run['wall_time_s'] else None),
+            'backend': run['backend'],
+            'metrics': metrics,
+            'reference': reference,
+            'errors': errors,
+        }
+        path = os.path.join(self.output_dir, 'results.json')
+        with open(path, 'w') as f:
+            json.dump(results, f, indent=2)
+        self.results = results
+        return results
+
+
+__all__ = ['MpsphCase', 'BlowUpError', 'ParameterError', 'backend_name']

@@ -1,0 +1,251 @@
+"""Interface: colour gradient, unit normal, curvature, CSF force, interface length.
+
+References
+----------
+.. [Brackbill1992] J. U. Brackbill, D. B. Kothe, C. Zemach, "A continuum method for
+   modeling surface tension", J. Comput. Phys. 100 (1992) 335.
+.. [Morris2000] J. P. Morris, "Simulating surface tension with smoothed particle
+   hydrodynamics", Int. J. Numer. Meth. Fluids 33 (2000) 333.
+.. [Adami2010] S. Adami, X. Y. Hu, N. A. Adams, "A new surface-tension formulation for
+   multi-phase SPH using a reproducing divergence approximation", J. Comput. Phys.
+   229 (2010) 5011.
+.. [Pozorski2023] the lecture in ``shared/lecture``: "SPH representation of surface
+   tension" and "Interfacial area density; squircle".
+"""
+import numpy
+from compyle.api import declare
+from pysph.base.reduce_array import parallel_reduce_array, serial_reduce_array
+from pysph.sph.equation import Equation
+
+
+class ColorGradientNumberDensity(Equation):
+    r"""**Colour gradient (interface normal), difference form with Ω_a**
+
+    Lecture [Pozorski2023]_ :math:`\mathbf{n}_a = \sum_b c_b \nabla_a W_{ab}
+    \Omega_b`, coded in its zero-order-consistent difference form with the
+    destination's volume:
+
+    .. math::
+
+        \mathbf{n}_a = \Omega_a \sum_b (c_b - c_a) \nabla_a W_{ab},
+        \qquad \Omega_a = m_a/\rho_a = 1/\Theta_a .
+
+    Why this form: the difference makes :math:`\mathbf{n}` vanish exactly
+    wherever the colour is uniform (the bulk of each phase, next to walls
+    and in disordered particle sets), which the plain sum does only on a
+    perfect lattice; and :math:`\Omega_a` instead of :math:`\Omega_b` lets
+    the normal be computed in the same neighbour pass as Θ (Θ_b is not known
+    yet there), saving one pass per step. Θ is phase independent, so
+    :math:`\Omega_a \approx \Omega_b` at any density ratio.
+    :math:`|\mathbf{n}_a|` is the CSF surface delta :math:`\delta_s`.
+
+    Properties: ``d_color``, ``s_color``, ``d_nx, d_ny, d_nz``, ``d_rho``,
+    ``d_m``.
+    """
+
+    def initialize(self, d_idx, d_nx, d_ny, d_nz):
+        d_nx[d_idx] = 0.0
+        d_ny[d_idx] = 0.0
+        d_nz[d_idx] = 0.0
+
+    def loop(self, d_idx, d_color, d_nx, d_ny, d_nz, s_idx, s_color, DWIJ):
+        dc = s_color[s_idx] - d_color[d_idx]
+        d_nx[d_idx] += dc * DWIJ[0]
+        d_ny[d_idx] += dc * DWIJ[1]
+        d_nz[d_idx] += dc * DWIJ[2]
+
+    def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_m, d_rho):
+        omega = d_m[d_idx] / d_rho[d_idx]
+        d_nx[d_idx] *= omega
+        d_ny[d_idx] *= omega
+        d_nz[d_idx] *= omega
+
+
+class UnitNormalThreshold(Equation):
+    r"""**Unit normal with a reliability threshold** (after [Morris2000]_)
+
+    .. math::
+
+        \delta_a = |\mathbf{n}_a|, \qquad
+        N_a = \begin{cases} 1 & |\mathbf{n}_a|\, h_a > \epsilon \\
+        0 & \text{otherwise}\end{cases}, \qquad
+        \hat{\mathbf{n}}_a = N_a\,\mathbf{n}_a/|\mathbf{n}_a| .
+
+    Particles far from the interface (only a kernel tail reaches the other
+    phase) have tiny, direction-noisy normals: they get
+    :math:`\hat{\mathbf{n}} = 0`, no curvature and no force.
+
+    Parameters
+    ----------
+    epsilon : float
+        Threshold on :math:`|\mathbf{n}| h`, 0 < epsilon < 1.
+
+    Properties: ``d_nx, d_ny, d_nz``, ``d_nmag``, ``d_nflag``, ``d_nhx,
+    d_nhy, d_nhz``, ``d_h``.
+    """
+
+    def __init__(self, dest, sources, epsilon=0.05):
+        self.epsilon = epsilon
+        super().__init__(dest, sources)
+
+    def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_nmag, d_nflag, d_nhx,
+                  d_nhy, d_nhz, d_h):
+        mag = sqrt(d_nx[d_idx] * d_nx[d_idx] + d_ny[d_idx] * d_ny[d_idx] +
+                   d_nz[d_idx] * d_nz[d_idx])
+        d_nmag[d_idx] = mag
+        d_nflag[d_idx] = 0.0
+        d_nhx[d_idx] = 0.0
+        d_nhy[d_idx] = 0.0
+        d_nhz[d_idx] = 0.0
+        if mag * d_h[d_idx] > self.epsilon:
+            d_nflag[d_idx] = 1.0
+            d_nhx[d_idx] = d_nx[d_idx] / mag
+            d_nhy[d_idx] = d_ny[d_idx] / mag
+            d_nhz[d_idx] = d_nz[d_idx] / mag
+
+
+class CurvatureRenormalized(Equation):
+    r"""**Curvature κ = −∇·n̂ with a tangentially renormalised divergence**
+
+    Lecture: :math:`\kappa = -\nabla\cdot\hat{\mathbf{n}}` [Pozorski2023]_.
+    The divergence is summed over reliable neighbours only (:math:`N_b = 1`),
+    which lie in a band about the interface, and renormalised as in
+    Eq. (20) of [Adami2010]_ but with the *tangential* part of the moment
+    matrix :math:`M = \sum_b N_b (\mathbf{r}_b-\mathbf{r}_a)\otimes
+    \nabla_a W_{ab}\,\Omega_b`:
+
+    .. math::
+
+        \kappa_a = -(d-1)\,\frac{\sum_b N_b (\hat{\mathbf{n}}_b -
+        \hat{\mathbf{n}}_a)\cdot\nabla_a W_{ab}\,\Omega_b}
+        {\operatorname{tr} M - \hat{\mathbf{n}}_a\cdot M\hat{\mathbf{n}}_a}
+        \quad (N_a = 1), \qquad \kappa_a = 0 \quad (N_a = 0),
+
+    with :math:`\operatorname{tr}M = \sum_b N_b (\mathbf{r}_b-\mathbf{r}_a)
+    \cdot\nabla_a W_{ab}\Omega_b` and :math:`\hat{\mathbf{n}}_a\cdot M
+    \hat{\mathbf{n}}_a = \sum_b N_b [(\mathbf{r}_b-\mathbf{r}_a)\cdot
+    \hat{\mathbf{n}}_a][\nabla_a W_{ab}\cdot\hat{\mathbf{n}}_a]\Omega_b`.
+
+    Why: the sum equals :math:`\partial_i\hat n_j M_{ij}`, and the gradient of
+    a unit normal is purely tangential (:math:`\hat n_j\partial_i\hat n_j = 0`,
+    and :math:`\partial_n\hat{\mathbf{n}} = 0` for a distance-like colour),
+    so only the tangential block of :math:`M` enters. Along the band the
+    kernel support is full (tangential moment ≈ 1 per direction), across it
+    it is truncated. Adami's scalar :math:`d/\operatorname{tr}M` therefore
+    overestimates κ by the truncated normal moment (measured: +12 % at
+    R/Δx = 10); the tangential form removes that bias (tests in
+    ``tests/equations/test_interface.py``).
+
+    Parameters
+    ----------
+    dim : int
+        Number of space dimensions (2 or 3).
+
+    Properties: ``d_kappa``, ``d_kden``, ``d_knn``, ``d_nflag``, ``s_nflag``,
+    ``d_nhx, d_nhy, d_nhz``, ``s_nhx, s_nhy, s_nhz``, ``s_m``, ``s_rho``.
+    """
+
+    def __init__(self, dest, sources, dim=2):
+        self.dim = dim
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_kappa, d_kden, d_knn):
+        d_kappa[d_idx] = 0.0
+        d_kden[d_idx] = 0.0
+        d_knn[d_idx] = 0.0
+
+    def loop(self, d_idx, d_kappa, d_kden, d_knn, d_nflag, d_nhx, d_nhy,
+             d_nhz, s_idx, s_nflag, s_nhx, s_nhy, s_nhz, s_m, s_rho, DWIJ,
+             XIJ):
+        if d_nflag[d_idx] > 0.5 and s_nflag[s_idx] > 0.5:
+            omb = s_m[s_idx] / s_rho[s_idx]
+            dn = ((s_nhx[s_idx] - d_nhx[d_idx]) * DWIJ[0] +
+                  (s_nhy[s_idx] - d_nhy[d_idx]) * DWIJ[1] +
+                  (s_nhz[s_idx] - d_nhz[d_idx]) * DWIJ[2])
+            rdw = -(XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2])
+            rn = -(XIJ[0] * d_nhx[d_idx] + XIJ[1] * d_nhy[d_idx] +
+                   XIJ[2] * d_nhz[d_idx])
+            wn = (DWIJ[0] * d_nhx[d_idx] + DWIJ[1] * d_nhy[d_idx] +
+                  DWIJ[2] * d_nhz[d_idx])
+            d_kappa[d_idx] += dn * omb
+            d_kden[d_idx] += rdw * omb
+            d_knn[d_idx] += rn * wn * omb
+
+    def post_loop(self, d_idx, d_kappa, d_kden, d_knn):
+        mtt = d_kden[d_idx] - d_knn[d_idx]
+        if mtt > 1e-6:
+            d_kappa[d_idx] = -(self.dim - 1.0) * d_kappa[d_idx] / mtt
+        else:
+            d_kappa[d_idx] = 0.0
+
+
+class SurfaceForceCSF(Equation):
+    r"""**Continuum surface force, density-scaled** (Eqs. (13), (19) in [Brackbill1992]_)
+
+    Lecture [Pozorski2023]_: :math:`\mathbf{F}_S = \sigma\kappa\hat{\mathbf{n}}
+    \delta_S` with :math:`\delta_S = |\mathbf{n}|`, i.e. a force per unit
+    volume :math:`\sigma\kappa\mathbf{n}`. Brackbill's density scaling
+    :math:`\rho_a/\langle\rho\rangle` keeps the acceleration of the light
+    side bounded at large density ratio while integrating to the same
+    Laplace jump across the interface:
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= N_a\,
+        \frac{\sigma}{\langle\rho\rangle}\,\kappa_a\,\mathbf{n}_a,
+        \qquad \langle\rho\rangle = \tfrac12(\rho_{0,1} + \rho_{0,2}) .
+
+    For equal densities this is :math:`\sigma\kappa_a\mathbf{n}_a/\rho_a`.
+    The force is not pairwise antisymmetric, so it conserves total momentum
+    only as far as :math:`\sum_a V_a \kappa_a \mathbf{n}_a` vanishes (exactly
+    for a closed interface in the continuum; to the discretisation error in
+    SPH; measured in the tests).
+
+    Parameters
+    ----------
+    sigma : float
+        Surface tension coefficient of the interface.
+    rho_mean : float
+        :math:`\langle\rho\rangle` of the two phases; pass the destination's
+        own density to switch the density scaling off.
+
+    Properties: ``d_au, d_av, d_aw``, ``d_kappa``, ``d_nflag``, ``d_nx, d_ny,
+    d_nz``.
+    """
+
+    def __init__(self, dest, sources, sigma, rho_mean):
+        self.sigma = sigma
+        self.rho_mean = rho_mean
+        self.coeff = sigma / rho_mean
+        super().__init__(dest, sources)
+
+    def post_loop(self, d_idx, d_au, d_av, d_aw, d_kappa, d_nflag, d_nx, d_ny,
+                  d_nz):
+        if d_nflag[d_idx] > 0.5:
+            fac = self.coeff * d_kappa[d_idx]
+            d_au[d_idx] += fac * d_nx[d_idx]
+            d_av[d_idx] += fac * d_ny[d_idx]
+            d_aw[d_idx] += fac * d_nz[d_idx]
+
+
+class InterfaceLength(Equation):
+    r"""**Interface length (2D) or area (3D), every step** (lecture, "squircle")
+
+    .. math::
+
+        S = \int_\Omega \delta_S\, d\Omega \approx \sum_a |\mathbf{n}_a|
+        \frac{m_a}{\rho_a},
+
+    summed over the real particles of the destination array into its
+    constant ``S`` (add the arrays of both phases for the total).
+
+    Properties: ``d_nmag``, ``d_m``, ``d_rho``, ``d_tag``; constant ``S``.
+    """
+
+    def reduce(self, dst, t, dt):
+        dS = declare('object')
+        if dst.gpu is not None:
+            dst.gpu.pull('nmag', 'm', 'rho', 'tag')
+        dS = dst.nmag * dst.m / dst.rho
+        dst.S[0] = serial_reduce_array(numpy.where(dst.tag == 0, dS, 0.0), 'sum')
+        dst.S[:] = parallel_reduce_array(dst.S, 'sum')

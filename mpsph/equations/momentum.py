@@ -1,0 +1,138 @@
+"""Momentum equation: pressure, viscous and body-force terms in the Θ form.
+
+References
+----------
+.. [Pozorski2023] the lecture in ``shared/lecture``: "The RHS terms of the momentum
+   equation": momentum-conserving pressure term and the harmonic-mean viscous term.
+.. [HuAdams2006] X. Y. Hu, N. A. Adams, "A multi-phase SPH method for macroscopic
+   and mesoscopic flows", J. Comput. Phys. 213 (2006) 844.
+.. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, "A generalized wall boundary
+   condition for smoothed particle hydrodynamics", J. Comput. Phys. 231 (2012) 7057.
+"""
+from pysph.sph.equation import Equation
+
+
+class PressureForceNumberDensity(Equation):
+    r"""**Momentum-conserving pressure term in the number-density form**
+
+    Lecture [Pozorski2023]_ (also Eq. (8) in [HuAdams2006]_):
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= -\frac{1}{m_a}\sum_b
+        \left(\frac{p_a}{\Theta_a^2} + \frac{p_b}{\Theta_b^2}\right)
+        \nabla_a W_{ab}, \qquad \Theta = \rho/m .
+
+    Pairwise antisymmetric for equal masses' inverse weights, so total
+    momentum is conserved to round-off. Wall sources (dummy particles) carry
+    the extrapolated pressure and their geometric Θ.
+
+    Properties: ``d_au, d_av, d_aw``, ``d_p``, ``d_rho``, ``d_m``, ``s_p``,
+    ``s_rho``, ``s_m``. Zeroes the accelerations: put it first in its group.
+    """
+
+    def initialize(self, d_idx, d_au, d_av, d_aw):
+        d_au[d_idx] = 0.0
+        d_av[d_idx] = 0.0
+        d_aw[d_idx] = 0.0
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_p, d_rho, d_m, s_idx, s_p,
+             s_rho, s_m, DWIJ):
+        tha = d_rho[d_idx] / d_m[d_idx]
+        thb = s_rho[s_idx] / s_m[s_idx]
+        fac = -(d_p[d_idx] / (tha * tha) + s_p[s_idx] / (thb * thb)) / d_m[d_idx]
+        d_au[d_idx] += fac * DWIJ[0]
+        d_av[d_idx] += fac * DWIJ[1]
+        d_aw[d_idx] += fac * DWIJ[2]
+
+
+class ViscousForceHarmonicMean(Equation):
+    r"""**Viscous term with the harmonic-mean viscosity**
+
+    Lecture [Pozorski2023]_ (Eq. (11) in [HuAdams2006]_):
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= \frac{1}{m_a}\sum_b
+        \frac{2\mu_a\mu_b}{\mu_a+\mu_b}
+        \left(\frac{1}{\Theta_a^2} + \frac{1}{\Theta_b^2}\right)
+        \frac{\mathbf{r}_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2+\eta^2}\,
+        \mathbf{u}_{ab}, \qquad \eta^2 = 0.01\,h_{ab}^2 .
+
+    The harmonic mean makes the shear stress continuous across an interface
+    between fluids of different viscosity (the layered Poiseuille test).
+
+    Properties: ``d_mu``, ``s_mu``, ``d_rho``, ``d_m``, ``s_rho``, ``s_m``,
+    ``d_au, d_av, d_aw``.
+    """
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_mu, d_rho, d_m, s_idx, s_mu,
+             s_rho, s_m, DWIJ, XIJ, VIJ, R2IJ, EPS):
+        mua = d_mu[d_idx]
+        mub = s_mu[s_idx]
+        mubar = 0.0
+        if mua + mub > 0.0:
+            mubar = 2.0 * mua * mub / (mua + mub)
+        tha = d_rho[d_idx] / d_m[d_idx]
+        thb = s_rho[s_idx] / s_m[s_idx]
+        rdw = XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
+        fac = (mubar * (1.0 / (tha * tha) + 1.0 / (thb * thb)) * rdw /
+               ((R2IJ + EPS) * d_m[d_idx]))
+        d_au[d_idx] += fac * VIJ[0]
+        d_av[d_idx] += fac * VIJ[1]
+        d_aw[d_idx] += fac * VIJ[2]
+
+
+class ViscousForceWallNoSlip(Equation):
+    r"""**No-slip viscous interaction with dummy wall particles**
+
+    The harmonic-mean viscous term with a wall source, Eq. (23) in
+    [Adami2012]_ for the wall velocity: the wall particle's velocity is the
+    ghost value :math:`\mathbf{u}^g_b = 2\mathbf{u}^w_b - \tilde{\mathbf{u}}_b`
+    (set by :class:`mpsph.equations.walls.WallExtrapolationAdami`) and the
+    viscosity is the fluid's own:
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= \frac{\mu_a}{m_a}\sum_{b\in w}
+        \left(\frac{1}{\Theta_a^2} + \frac{1}{\Theta_b^2}\right)
+        \frac{\mathbf{r}_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2+\eta^2}\,
+        (\mathbf{u}_a - \mathbf{u}^g_b) .
+
+    Properties: ``d_mu``, ``d_u, d_v, d_w``, ``s_ug, s_vg, s_wg``, ``d_rho``,
+    ``d_m``, ``s_rho``, ``s_m``.
+    """
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_mu, d_rho, d_m, d_u, d_v, d_w,
+             s_idx, s_rho, s_m, s_ug, s_vg, s_wg, DWIJ, XIJ, R2IJ, EPS):
+        tha = d_rho[d_idx] / d_m[d_idx]
+        thb = s_rho[s_idx] / s_m[s_idx]
+        rdw = XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
+        fac = (d_mu[d_idx] * (1.0 / (tha * tha) + 1.0 / (thb * thb)) * rdw /
+               ((R2IJ + EPS) * d_m[d_idx]))
+        d_au[d_idx] += fac * (d_u[d_idx] - s_ug[s_idx])
+        d_av[d_idx] += fac * (d_v[d_idx] - s_vg[s_idx])
+        d_aw[d_idx] += fac * (d_w[d_idx] - s_wg[s_idx])
+
+
+class BodyAcceleration(Equation):
+    r"""**Uniform body force per unit mass**
+
+    .. math:: \frac{d\mathbf{u}_a}{dt} \mathrel{+}= \mathbf{g}
+
+    Applied in ``post_loop`` (PySPH's ``BodyForce`` adds its force once per
+    neighbour and zeroes the accelerations, so it cannot share a group).
+
+    Properties: ``d_au, d_av, d_aw``.
+    """
+
+    def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def post_loop(self, d_idx, d_au, d_av, d_aw):
+        d_au[d_idx] += self.gx
+        d_av[d_idx] += self.gy
+        d_aw[d_idx] += self.gz

@@ -1,0 +1,69 @@
+"""Dummy wall particles (Adami et al. 2012).
+
+References
+----------
+.. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, "A generalized wall boundary
+   condition for smoothed particle hydrodynamics", J. Comput. Phys. 231 (2012) 7057.
+"""
+from pysph.sph.equation import Equation
+
+
+class WallExtrapolationAdami(Equation):
+    r"""**Wall pressure and no-slip ghost velocity, Eqs. (22), (23), (27) in [Adami2012]_**
+
+    .. math::
+
+        p_w = \frac{\sum_f p_f W_{wf} + \mathbf{g}\cdot\sum_f \rho_f
+              \mathbf{r}_{wf} W_{wf}}{\sum_f W_{wf}}, \qquad
+        \tilde{\mathbf{u}}_w = \frac{\sum_f \mathbf{u}_f W_{wf}}{\sum_f W_{wf}},
+        \qquad \mathbf{u}^g_w = 2\mathbf{u}_w - \tilde{\mathbf{u}}_w .
+
+    Fixed walls (zero wall acceleration); a wall may slide with a prescribed
+    constant velocity ``u, v, w`` (a lid). PySPH's ``SolidWallPressureBC`` and
+    ``SetWallVelocity`` compute the same two sums but both accumulate
+    ``d_wij`` and so cannot share one neighbour loop; this class does both in
+    one pass. The wall's Θ is geometric (number-density summation), so no
+    inversion of an equation of state is needed and any number of phases may
+    touch the wall.
+
+    Parameters
+    ----------
+    gx, gy, gz : float
+        Body acceleration of the fluid.
+
+    Properties: ``d_p``, ``d_wij``, ``d_uf, d_vf, d_wf``, ``d_ug, d_vg, d_wg``,
+    ``d_u, d_v, d_w``, ``s_p``, ``s_rho``, ``s_u, s_v, s_w``.
+    """
+
+    def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_p, d_wij, d_uf, d_vf, d_wf):
+        d_p[d_idx] = 0.0
+        d_wij[d_idx] = 0.0
+        d_uf[d_idx] = 0.0
+        d_vf[d_idx] = 0.0
+        d_wf[d_idx] = 0.0
+
+    def loop(self, d_idx, d_p, d_wij, d_uf, d_vf, d_wf, s_idx, s_p, s_rho,
+             s_u, s_v, s_w, WIJ, XIJ):
+        gdotr = self.gx * XIJ[0] + self.gy * XIJ[1] + self.gz * XIJ[2]
+        d_p[d_idx] += (s_p[s_idx] + s_rho[s_idx] * gdotr) * WIJ
+        d_wij[d_idx] += WIJ
+        d_uf[d_idx] += s_u[s_idx] * WIJ
+        d_vf[d_idx] += s_v[s_idx] * WIJ
+        d_wf[d_idx] += s_w[s_idx] * WIJ
+
+    def post_loop(self, d_idx, d_p, d_wij, d_uf, d_vf, d_wf, d_u, d_v, d_w,
+                  d_ug, d_vg, d_wg):
+        if d_wij[d_idx] > 1e-12:
+            d_p[d_idx] /= d_wij[d_idx]
+            d_uf[d_idx] /= d_wij[d_idx]
+            d_vf[d_idx] /= d_wij[d_idx]
+            d_wf[d_idx] /= d_wij[d_idx]
+        d_ug[d_idx] = 2.0 * d_u[d_idx] - d_uf[d_idx]
+        d_vg[d_idx] = 2.0 * d_v[d_idx] - d_vf[d_idx]
+        d_wg[d_idx] = 2.0 * d_w[d_idx] - d_wf[d_idx]

@@ -1,0 +1,3 @@
+"""Reference solutions and data, each formula once (imported by tests and cases)."""
+from .analytic import (laplace_pressure_jump, layered_poiseuille_velocity,  # noqa: F401
+                       squircle_equilibrium)

@@ -1,0 +1,419 @@
+"""N-phase weakly compressible SPH in the number-density (Θ) form, with CSF surface tension.
+
+References
+----------
+.. [Pozorski2023] the lecture in ``shared/lecture`` (Pozorski, "Multiphase flow
+   modeling using SPH"): Θ-based density, momentum-conserving pressure term,
+   harmonic-mean viscosity, CSF surface tension, δ-SPH.
+.. [Brackbill1992] J. U. Brackbill, D. B. Kothe, C. Zemach, J. Comput. Phys. 100
+   (1992) 335: CSF and the capillary time-step limit.
+.. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, J. Comput. Phys. 231 (2012) 7057:
+   dummy-wall boundary condition.
+
+Groups per evaluation (only the ones a scene needs are built):
+
+1. ``density_normal`` (all fluids and walls as destinations; real=False so that
+   periodic ghosts carry valid values): Θ and ρ (summation) and the equation of
+   state; the colour gradient and unit normal on the two surface-tension phases.
+2. ``curvature_walls``: curvature on the surface-tension phases; wall pressure
+   and no-slip velocity extrapolated from the fluids. Skipped when σ = 0 and
+   there are no walls.
+3. ``forces``: pressure, viscous (harmonic mean; skipped where μ = 0), wall
+   no-slip, CSF, body force; the continuity equation and δ-SPH in the
+   continuity variant.
+"""
+import math
+
+from pysph.sph.equation import Group
+from pysph.sph.scheme import Scheme
+
+from mpsph.equations.density import (
+    ContinuityNumberDensity, DensityDiffusionMolteni, MassDensitySummation,
+    NumberDensitySummation, ShepardNumberDensity)
+from mpsph.equations.eos import TaitEOSPhase
+from mpsph.equations.interface import (
+    ColorGradientNumberDensity, CurvatureRenormalized, InterfaceLength,
+    SurfaceForceCSF, UnitNormalThreshold)
+from mpsph.equations.momentum import (
+    BodyAcceleration, PressureForceNumberDensity, ViscousForceHarmonicMean,
+    ViscousForceWallNoSlip)
+from mpsph.equations.walls import WallExtrapolationAdami
+from mpsph.schemes import register_scheme
+from mpsph.validate import (ParameterError, check_choice, check_non_negative,
+                            check_positive, check_range)
+
+KERNELS = ('WendlandQuintic', 'QuinticSpline', 'CubicSpline', 'Gaussian')
+DENSITY_FORMS = ('summation', 'continuity', 'mass')
+
+FLUID_PROPS = [
+    'theta', 'p', 'mu', 'color', 'arho', 'rhon', 'x0', 'y0', 'z0', 'u0', 'v0',
+    'w0', 'au', 'av', 'aw']
+INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
+                   'kappa', 'kden', 'knn']
+WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
+OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta',
+                'pid', 'gid', 'tag', 'color']
+
+
+class Phase:
+    """A fluid phase: name, reference density ρ0, dynamic viscosity μ, sound speed c0.
+
+    Parameters
+    ----------
+    name : str
+        Name of the phase; also the name of its particle array.
+    rho0 : float
+        Reference density, > 0.
+    mu : float
+        Dynamic viscosity, >= 0 (0 switches the viscous term off).
+    c0 : float
+        Artificial sound speed, > 0 (about 10 × the largest expected velocity).
+    gamma : float
+        Tait exponent, >= 1 (7 for liquids).
+    """
+
+    def __init__(self, name, rho0, mu, c0, gamma=7.0):
+        if not isinstance(name, str) or not name.isidentifier():
+            raise ParameterError(
+                f"mpsph: phase name must be an identifier (got {name!r})")
+        self.name = name
+        self.rho0 = check_positive(f'{name}.rho0', rho0)
+        self.mu = check_non_negative(f'{name}.mu', mu)
+        self.c0 = check_positive(f'{name}.c0', c0)
+        self.gamma = check_range(f'{name}.gamma', gamma, lo=1.0, hi=10.0)
+
+    @property
+    def nu(self):
+        return self.mu / self.rho0
+
+    def __repr__(self):
+        return (f"Phase({self.name!r}, rho0={self.rho0}, mu={self.mu}, "
+                f"c0={self.c0}, gamma={self.gamma})")
+
+
+@register_scheme
+class ThetaWCSPHScheme(Scheme):
+    """Θ-based N-phase WCSPH with CSF surface tension and dummy walls.
+
+    Parameters
+    ----------
+    phases : list of Phase
+        The fluid phases (one particle array each, named after the phase).
+    walls : list of str
+        Names of dummy-wall particle arrays.
+    dim : int
+        2 or 3.
+    dx : float
+        Initial particle spacing (sets h = hdx·dx and the time-step limits).
+    sigma : dict
+        ``{(phase_a, phase_b): σ}``; at most one interface with σ > 0.
+    gravity : tuple
+        Body acceleration (gx, gy, gz).
+    density : str
+        'summation' (Θ, default), 'continuity' (+ δ-SPH) or 'mass'
+        (plain Σ m_b W_ab, kept only to show where it fails).
+    delta : float
+        δ-SPH coefficient for the continuity variant, 0..1 (0 switches it off).
+    p_b : float
+        Background pressure added to every phase's equation of state.
+    kernel : str
+        One of ``KERNELS`` (PySPH kernels).
+    hdx : float
+        h/Δx, within the range the kernel needs (1 to 3).
+    dt_factor : float
+        Multiplies the scheme's own time-step limit, 0 < factor <= 2.
+    normal_epsilon : float
+        Threshold on |n| h for a reliable normal.
+    csf_density_scaling : bool
+        Brackbill's ρ/⟨ρ⟩ scaling of the CSF force (default on).
+    free_surface : bool
+        Single phase only: Shepard-corrected Θ for a free surface (default:
+        on for one phase).
+    """
+
+    name = 'theta_wcsph'
+
+    def __init__(self, phases, walls=(), dim=2, dx=None, sigma=None,
+                 gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
+                 p_b=0.0, kernel='WendlandQuintic', hdx=1.3, dt_factor=1.0,
+                 normal_epsilon=0.05, csf_density_scaling=True,
+                 free_surface=None, tf=1.0, pfreq=None):
+        self.phases = list(phases)
+        self.walls = list(walls)
+        self.dx = dx
+        self.sigma = dict(sigma or {})
+        self.gravity = tuple(gravity)
+        self.density = density
+        self.delta = delta
+        self.p_b = p_b
+        self.kernel = kernel
+        self.hdx = hdx
+        self.dt_factor = dt_factor
+        self.normal_epsilon = normal_epsilon
+        self.csf_density_scaling = csf_density_scaling
+        self.free_surface = free_surface
+        self.tf = tf
+        self.pfreq = pfreq
+        super().__init__(fluids=[p.name for p in self.phases],
+                         solids=self.walls, dim=dim)
+
+    # ------------------------------------------------------------------
+    # validation and derived values
+    def attributes_changed(self):
+        if not self.phases:
+            raise ParameterError("mpsph: 'phases' must list at least one Phase")
+        names = [p.name for p in self.phases]
+        if len(set(names)) != len(names) or set(names) & set(self.walls):
+            raise ParameterError(
+                f"mpsph: phase and wall names must be unique (got {names + self.walls})")
+        check_choice('dim', self.dim, (2, 3))
+        check_choice('density', self.density, DENSITY_FORMS)
+        check_choice('kernel', self.kernel, KERNELS)
+        check_range('hdx', self.hdx, lo=1.0, hi=3.0)
+        check_range('delta', self.delta, lo=0.0, hi=1.0)
+        check_range('dt_factor', self.dt_factor, lo=0.0, hi=2.0, lo_open=True)
+        check_range('normal_epsilon', self.normal_epsilon, lo=0.0, hi=1.0,
+                    lo_open=True, hi_open=True)
+        check_non_negative('p_b', self.p_b)
+        check_positive('tf', self.tf)
+        if self.dx is not None:
+            check_positive('dx', self.dx)
+        if len(self.gravity) != 3:
+            raise ParameterError("mpsph: 'gravity' must be (gx, gy, gz)")
+        for i, g in enumerate(self.gravity):
+            check_range(f'gravity[{i}]', g)
+        self.interface = None
+        active = {}
+        for key, value in self.sigma.items():
+            if len(key) != 2 or key[0] == key[1]:
+                raise ParameterError(
+                    f"mpsph: sigma keys are pairs of two different phases (got {key!r})")
+            for n in key:
+                if n not in names:
+                    raise ParameterError(
+                        f"mpsph: unknown phase {n!r} in sigma; phases are {names}")
+            s = check_non_negative(f'sigma{tuple(key)}', value)
+            if s > 0:
+                active[tuple(key)] = s
+        if len(active) > 1:
+            raise ParameterError(
+                "mpsph: surface tension on more than one interface is not "
+                f"supported by {self.name} (got {sorted(active)})")
+        if active:
+            (a, b), s = next(iter(active.items()))
+            self.interface = (a, b, s)
+        if self.free_surface is None:
+            self.free_surface = len(self.phases) == 1
+        if self.free_surface and len(self.phases) > 1:
+            raise ParameterError(
+                "mpsph: free_surface=True needs a single phase (no air phase)")
+
+    def phase(self, name):
+        for p in self.phases:
+            if p.name == name:
+                return p
+        raise ParameterError(f"mpsph: unknown phase {name!r}")
+
+    @property
+    def h(self):
+        return self.hdx * self.dx
+
+    def dt_limits(self):
+        """Time-step limits [s] (without ``dt_factor``), by name."""
+        if self.dx is None:
+            raise ParameterError("mpsph: the scheme needs 'dx' to compute its time step")
+        h = self.h
+        lim = {'cfl': 0.25 * h / max(p.c0 for p in self.phases)}
+        nu = max(p.nu for p in self.phases)
+        if nu > 0:
+            lim['viscous'] = 0.125 * h * h / nu
+        g = math.sqrt(sum(gi * gi for gi in self.gravity))
+        if g > 0:
+            lim['body_force'] = 0.25 * math.sqrt(h / g)
+        if self.interface is not None:
+            a, b, s = self.interface
+            rho_bar = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
+            lim['capillary'] = 0.25 * math.sqrt(rho_bar * h ** 3 / (2 * math.pi * s))
+        return lim
+
+    def get_timestep(self):
+        return self.dt_factor * min(self.dt_limits().values())
+
+    # ------------------------------------------------------------------
+    # command line
+    def add_user_options(self, group):
+        group.add_argument(
+            '--density', choices=DENSITY_FORMS, default=None,
+            help="Density: 'summation' (Θ, default), 'continuity' (+δ-SPH) "
+                 "or 'mass' (plain Σ m W, for comparison).")
+        group.add_argument('--delta', type=float, default=None,
+                           help='δ-SPH coefficient (continuity only), 0..1.')
+        group.add_argument('--dt-factor', type=float, default=None,
+                           dest='dt_factor',
+                           help='Factor on the scheme time-step limit, (0, 2].')
+        group.add_argument('--kernel', choices=KERNELS, default=None,
+                           help='SPH kernel (default WendlandQuintic).')
+        group.add_argument('--hdx', type=float, default=None,
+                           help='h/dx ratio, 1..3 (default 1.3).')
+        group.add_argument('--normal-epsilon', type=float, default=None,
+                           dest='normal_epsilon',
+                           help='Threshold on |n|h for reliable normals (0, 1).')
+        group.add_argument('--no-csf-density-scaling', action='store_false',
+                           dest='csf_density_scaling', default=None,
+                           help="Switch off Brackbill's ρ/<ρ> CSF scaling.")
+
+    def consume_user_options(self, options):
+        kw = {}
+        for k in ('density', 'delta', 'dt_factor', 'kernel', 'hdx',
+                  'normal_epsilon', 'csf_density_scaling'):
+            v = getattr(options, k, None)
+            if v is not None:
+                kw[k] = v
+        self.configure(**kw)
+
+    # ------------------------------------------------------------------
+    # particles
+    def make_phase_array(self, name, color=None, **coords):
+        """Particle array for phase ``name`` on a lattice of spacing ``dx``."""
+        from pysph.base.utils import get_particle_array
+        ph = self.phase(name)
+        pa = get_particle_array(name=name, **coords)
+        pa.m[:] = ph.rho0 * self.dx ** self.dim
+        pa.h[:] = self.h
+        pa.rho[:] = ph.rho0
+        self.setup_properties([pa], clean=False)
+        pa.mu[:] = ph.mu
+        pa.theta[:] = 1.0 / self.dx ** self.dim
+        if color is not None:
+            pa.color[:] = color
+        elif self.interface is not None:
+            pa.color[:] = 1.0 if name == self.interface[0] else 0.0
+        return pa
+
+    def make_wall_array(self, name, **coords):
+        """Dummy-wall particle array ``name`` (set u, v, w for a moving wall)."""
+        from pysph.base.utils import get_particle_array
+        pa = get_particle_array(name=name, **coords)
+        rho_ref = self.phases[0].rho0
+        pa.m[:] = rho_ref * self.dx ** self.dim
+        pa.h[:] = self.h
+        pa.rho[:] = rho_ref
+        self.setup_properties([pa], clean=False)
+        pa.theta[:] = 1.0 / self.dx ** self.dim
+        return pa
+
+    def setup_properties(self, particles, clean=True):
+        for pa in particles:
+            if pa.name in self.fluids:
+                props = list(FLUID_PROPS)
+                if self.interface is not None and pa.name in self.interface[:2]:
+                    props += INTERFACE_PROPS
+                if self.free_surface:
+                    props.append('shep')
+                for p in props:
+                    if p not in pa.properties:
+                        pa.add_property(p)
+                if 'S' not in pa.constants:
+                    pa.add_constant('S', 0.0)
+                out = OUTPUT_PROPS + (['nx', 'ny', 'nmag', 'kappa']
+                                      if 'nmag' in pa.properties else [])
+                pa.set_output_arrays(out)
+            elif pa.name in self.solids:
+                for p in WALL_PROPS:
+                    if p not in pa.properties:
+                        pa.add_property(p)
+                pa.set_output_arrays(['x', 'y', 'z', 'u', 'v', 'w', 'p',
+                                      'theta', 'm', 'h', 'rho', 'pid', 'gid',
+                                      'tag'])
+
+    # ------------------------------------------------------------------
+    # solver and equations
+    def get_kernel(self):
+        from pysph.base import kernels
+        return getattr(kernels, self.kernel)(dim=self.dim)
+
+    def configure_solver(self, kernel=None, integrator_cls=None,
+                         extra_steppers=None, **kw):
+        from pysph.solver.solver import Solver
+        from pysph.sph.integrator import PECIntegrator
+        from mpsph.schemes.steps import PECStepVelocityDensity
+        steppers = {name: PECStepVelocityDensity() for name in self.fluids}
+        if extra_steppers:
+            steppers.update(extra_steppers)
+        cls = integrator_cls or PECIntegrator
+        kw.setdefault('dt', self.get_timestep())
+        kw.setdefault('tf', self.tf)
+        if self.pfreq is not None:
+            kw.setdefault('pfreq', self.pfreq)
+        self.solver = Solver(dim=self.dim, integrator=cls(**steppers),
+                             kernel=kernel or self.get_kernel(),
+                             adaptive_timestep=False, **kw)
+
+    def get_equations(self):
+        fluids, walls = self.fluids, self.walls
+        everything = fluids + walls
+        gx, gy, gz = self.gravity
+        st = self.interface
+        st_phases = list(st[:2]) if st else []
+
+        # 1. density, EOS, colour gradient and unit normal
+        g1 = []
+        for ph in self.phases:
+            name = ph.name
+            if self.density == 'summation':
+                if self.free_surface:
+                    g1.append(ShepardNumberDensity(dest=name, sources=everything))
+                else:
+                    g1.append(NumberDensitySummation(dest=name, sources=everything))
+            elif self.density == 'mass':
+                g1.append(MassDensitySummation(dest=name, sources=everything))
+            g1.append(TaitEOSPhase(dest=name, sources=None, rho0=ph.rho0,
+                                   c0=ph.c0, gamma=ph.gamma, p_b=self.p_b))
+            if name in st_phases:
+                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases))
+                g1.append(UnitNormalThreshold(dest=name, sources=None,
+                                              epsilon=self.normal_epsilon))
+        for w in walls:
+            g1.append(NumberDensitySummation(dest=w, sources=everything))
+        groups = [Group(equations=g1, real=False, name='density_normal')]
+
+        # 2. curvature; wall extrapolation
+        g2 = []
+        for name in st_phases:
+            g2.append(CurvatureRenormalized(dest=name, sources=st_phases,
+                                            dim=self.dim))
+            g2.append(InterfaceLength(dest=name, sources=None))
+        for w in walls:
+            g2.append(WallExtrapolationAdami(dest=w, sources=fluids,
+                                             gx=gx, gy=gy, gz=gz))
+        if g2:
+            groups.append(Group(equations=g2, real=False, name='curvature_walls'))
+
+        # 3. forces (and continuity)
+        g3 = []
+        viscous = [p.name for p in self.phases if p.mu > 0]
+        for ph in self.phases:
+            name = ph.name
+            if self.density == 'continuity':
+                g3.append(ContinuityNumberDensity(dest=name, sources=everything))
+                if self.delta > 0:
+                    g3.append(DensityDiffusionMolteni(
+                        dest=name, sources=[name], delta=self.delta, c0=ph.c0))
+            g3.append(PressureForceNumberDensity(dest=name, sources=everything))
+            if ph.mu > 0:
+                g3.append(ViscousForceHarmonicMean(dest=name, sources=viscous))
+                if walls:
+                    g3.append(ViscousForceWallNoSlip(dest=name, sources=walls))
+            if name in st_phases:
+                a, b, s = st
+                if self.csf_density_scaling:
+                    rho_mean = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
+                else:
+                    rho_mean = ph.rho0
+                g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
+                                          rho_mean=rho_mean))
+            if gx or gy or gz:
+                g3.append(BodyAcceleration(dest=name, sources=None,
+                                           gx=gx, gy=gy, gz=gz))
+        groups.append(Group(equations=g3, name='forces'))
+        return groups
