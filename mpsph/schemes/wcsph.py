@@ -135,7 +135,7 @@ class ThetaWCSPHScheme(Scheme):
 
     def __init__(self, phases, walls=(), dim=2, dx=None, sigma=None,
                  gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
-                 p_b=0.0, kernel='WendlandQuintic', hdx=1.3, dt_factor=1.0,
+                 p_b=0.0, kernel='QuinticSpline', hdx=1.0, dt_factor=1.0,
                  normal_epsilon=0.05, csf_density_scaling=True,
                  free_surface=None, tf=1.0, pfreq=None):
         self.phases = list(phases)
@@ -252,9 +252,9 @@ class ThetaWCSPHScheme(Scheme):
                            dest='dt_factor',
                            help='Factor on the scheme time-step limit, (0, 2].')
         group.add_argument('--kernel', choices=KERNELS, default=None,
-                           help='SPH kernel (default WendlandQuintic).')
+                           help='SPH kernel (default QuinticSpline).')
         group.add_argument('--hdx', type=float, default=None,
-                           help='h/dx ratio, 1..3 (default 1.3).')
+                           help='h/dx ratio, 1..3 (default 1.0; support 3h for the quintic spline).')
         group.add_argument('--normal-epsilon', type=float, default=None,
                            dest='normal_epsilon',
                            help='Threshold on |n|h for reliable normals (0, 1).')

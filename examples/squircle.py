@@ -1,0 +1,152 @@
+"""Square drop relaxing to a circle ("squircle", Olejnik PhD 2019, in the lecture). (1 minute)
+
+A square drop of side L in a periodic box of side 2L relaxes under surface
+tension to the circle of equal area, R_eq = L/√π, with interface length
+S_eq = 2π R_eq. The lecture plots the interface length S(t) = Σ|n_a| m_a/ρ_a;
+we plot it against S_eq and report, at the end, the radius and the length of
+the c = 0.5 contour (PySPH Interpolator + contourpy) and of the SPH sum.
+
+Defaults: L = 0.5, σ = 1, ρ = 1 in both fluids, μ = 0.1 (Oh = μ/√(ρσL) ≈ 0.14,
+so the oscillation is damped by t ≈ 1), c0 = 10 √(σ/(ρ R_eq)). ``--nx`` is
+particles across the side L.
+"""
+import math
+import os
+
+import numpy as np
+from pysph.base.nnps import DomainManager
+
+from mpsph.case import MpsphCase
+from mpsph.postprocess import (contour_length, contour_lines, grid_field,
+                               polygon_area_centroid)
+from mpsph.reference import squircle_equilibrium
+from mpsph.schemes import Phase, ThetaWCSPHScheme
+from mpsph.validate import check_positive, check_range
+
+
+class Squircle(MpsphCase):
+    case_name = 'squircle'
+    title = 'Square drop relaxing to a circle: S(t), final radius (periodic, 2D)'
+    runtime = '1 minute'
+    nx_default = 20
+    nx_help = 'particles across the square side, L/dx'
+    nx_range = (6, 1000)
+
+    def add_case_options(self, group):
+        group.add_argument('--side', type=float, default=0.5, help='Square side L.')
+        group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
+        group.add_argument('--rho', type=float, default=1.0, help='Density of both fluids.')
+        group.add_argument('--mu', type=float, default=0.1, help='Viscosity of both fluids.')
+        group.add_argument('--density-ratio', type=float, default=1.0,
+                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4.')
+        group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
+                           help='c0 / sqrt(σ/(ρ R_eq)).')
+        group.add_argument('--t-end', type=float, default=1.0, dest='t_end',
+                           help='End time.')
+
+    def consume_case_options(self):
+        o = self.options
+        self.side = check_positive('side', o.side)
+        self.sigma = check_positive('sigma', o.sigma)
+        self.rho = check_positive('rho', o.rho)
+        self.mu = check_positive('mu', o.mu)
+        self.ratio = check_range('density_ratio', o.density_ratio, lo=1.0, hi=1e4)
+        self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
+        self.t_end = check_positive('t_end', o.t_end)
+        self.L = 2.0 * self.side
+        self.dx = self.side / self.nx
+        self.R_eq, self.S_eq = squircle_equilibrium(self.side)
+        self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R_eq))
+
+    def case_parameters(self):
+        return dict(nx=self.nx, side=self.side, sigma=self.sigma, rho=self.rho,
+                    mu=self.mu, density_ratio=self.ratio, c0=self.c0,
+                    t_end=self.t_end, density=self.scheme.density,
+                    kernel=self.scheme.kernel, hdx=self.scheme.hdx)
+
+    def create_scheme(self):
+        return ThetaWCSPHScheme([Phase('drop', 1, 1, 1), Phase('matrix', 1, 1, 1)],
+                                dim=2)
+
+    def configure_scheme(self):
+        phases = [Phase('drop', self.rho, self.mu, self.c0),
+                  Phase('matrix', self.rho / self.ratio, self.mu,
+                        self.c0 * math.sqrt(self.ratio))]
+        self.scheme.configure(phases=phases, dx=self.dx,
+                              sigma={('drop', 'matrix'): self.sigma},
+                              tf=self.t_end, pfreq=10 ** 9)
+        self.scheme.configure_solver(output_at_times=[0.0, self.t_end])
+
+    def create_domain(self):
+        return DomainManager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
+                             periodic_in_x=True, periodic_in_y=True)
+
+    def create_particles(self):
+        dx = self.dx
+        x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
+        x, y = x.ravel(), y.ravel()
+        lo, hi = 0.5 * (self.L - self.side), 0.5 * (self.L + self.side)
+        inside = (x > lo) & (x < hi) & (y > lo) & (y < hi)
+        return [self.scheme.make_phase_array('drop', x=x[inside], y=y[inside]),
+                self.scheme.make_phase_array('matrix', x=x[~inside], y=y[~inside])]
+
+    def evaluate(self, run, last):
+        p = run['parameters']
+        R_eq, S_eq = squircle_equilibrium(p['side'])
+        L = 2 * p['side']
+        arrays = [last['arrays']['drop'], last['arrays']['matrix']]
+        ngrid = max(64, 4 * int(round(L / (p['side'] / p['nx']))))
+        X, Y, C = grid_field(arrays, 'color', (0, L), (0, L), ngrid,
+                             domain_manager=self.create_domain())
+        lines = contour_lines(X, Y, C, 0.5)
+        closed = max(lines, key=len)
+        area, centre = polygon_area_centroid(closed)
+        dist = np.hypot(closed[:, 0] - centre[0], closed[:, 1] - centre[1])
+        hist = run['history']
+        S_sph = hist[-1]['S']
+        metrics = {
+            'radius_contour_mean': float(np.mean(dist)),
+            'radius_contour_area': float(math.sqrt(area / math.pi)),
+            'radius_contour_spread': float((dist.max() - dist.min()) / np.mean(dist)),
+            'S_contour': contour_length(lines),
+            'S_sph': S_sph,
+            'S_t': [rec['t'] for rec in hist], 'S': [rec['S'] for rec in hist],
+        }
+        reference = {'radius': R_eq, 'S': S_eq}
+        errors = {
+            'radius': abs(metrics['radius_contour_mean'] - R_eq) / R_eq,
+            'S_sph': abs(S_sph - S_eq) / S_eq,
+            'S_contour': abs(metrics['S_contour'] - S_eq) / S_eq,
+            'circularity': metrics['radius_contour_spread'],
+        }
+        self._plot(hist, S_eq, X, Y, C, closed, R_eq, centre)
+        return metrics, reference, errors
+
+    def _plot(self, hist, S_eq, X, Y, C, closed, R_eq, centre):
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+        ax[0].plot([h['t'] for h in hist], [h['S'] for h in hist], label='SPH  Σ|n|m/ρ')
+        ax[0].axhline(S_eq, color='k', ls='--', label='circle of equal area')
+        ax[0].set_xlabel('t')
+        ax[0].set_ylabel('interface length S')
+        ax[0].legend()
+        ax[1].contourf(X, Y, C, levels=20, cmap='Blues')
+        ax[1].plot(closed[:, 0], closed[:, 1], 'r-', lw=1, label='c = 0.5')
+        th = np.linspace(0, 2 * np.pi, 200)
+        ax[1].plot(centre[0] + R_eq * np.cos(th), centre[1] + R_eq * np.sin(th),
+                   'k--', lw=1, label='R_eq')
+        ax[1].set_aspect('equal')
+        ax[1].legend(loc='upper right')
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, 'squircle.png'), dpi=100)
+        plt.close(fig)
+
+
+App = Squircle
+
+if __name__ == '__main__':
+    app = App()
+    app.run()
+    app.post_process(app.info_filename)

@@ -1,0 +1,66 @@
+"""``mpsph`` command line: ``mpsph run [--list | NAME [PySPH options]]``, ``mpsph validate``.
+
+Modelled on ``pysph run``; PySPH cannot discover third-party examples, so the cases
+are looked up in :mod:`mpsph.examples` (installed with the package).
+"""
+import argparse
+import importlib
+import pkgutil
+import sys
+
+
+def case_modules():
+    """Names of the case modules in :mod:`mpsph.examples`, sorted."""
+    import mpsph.examples as ex
+    return sorted(m.name for m in pkgutil.iter_modules(ex.__path__)
+                  if not m.name.startswith('_'))
+
+
+def load_case(name):
+    """The Application class ``App`` of case ``name``."""
+    names = case_modules()
+    if name not in names:
+        raise SystemExit(f"mpsph: unknown case {name!r}; known cases: {', '.join(names)}")
+    return importlib.import_module(f'mpsph.examples.{name}').App
+
+
+def list_cases(out=sys.stdout):
+    for name in case_modules():
+        app = load_case(name)
+        print(f'{name:24s} {app.title} ({app.runtime})', file=out)
+
+
+def run_case(name, argv):
+    """Run a case with PySPH options ``argv`` and post-process it; return the app."""
+    app = load_case(name)()
+    app.run(list(argv))
+    if getattr(app, 'rank', 0) == 0:
+        app.post_process(app.info_filename)
+    return app
+
+
+def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] in ('-h', '--help'):
+        print(__doc__)
+        print('commands: run, validate')
+        return 0
+    cmd, rest = argv[0], argv[1:]
+    if cmd == 'run':
+        if not rest or rest[0] in ('-h', '--help'):
+            print('usage: mpsph run --list | mpsph run NAME [options]  '
+                  '(mpsph run NAME -h lists the options)')
+            return 0
+        if rest[0] in ('--list', '-l'):
+            list_cases()
+            return 0
+        run_case(rest[0], rest[1:])
+        return 0
+    if cmd == 'validate':
+        from mpsph.validation import main as vmain
+        return vmain(rest)
+    raise SystemExit(f"mpsph: unknown command {cmd!r} (use 'run' or 'validate')")
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,93 @@
+"""Interface equations alone against analytic fields (tier a)."""
+import numpy as np
+import pytest
+from pysph.base.kernels import QuinticSpline
+from pysph.sph.equation import Group
+
+from mpsph.equations.density import NumberDensitySummation
+from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
+                                       UnitNormalThreshold)
+from tests.helpers import evaluate, fluid_array, lattice, rings
+
+KERNEL = QuinticSpline(dim=2)
+HDX = 1.0
+
+
+def interface_groups(names):
+    g1 = []
+    for n in names:
+        g1 += [NumberDensitySummation(dest=n, sources=names),
+               ColorGradientNumberDensity(dest=n, sources=names),
+               UnitNormalThreshold(dest=n, sources=None, epsilon=0.05)]
+    g2 = [CurvatureRenormalized(dest=n, sources=names, dim=2) for n in names]
+    return [Group(equations=g1, real=False), Group(equations=g2, real=False)]
+
+
+def run_field(color_fn, n=40, jitter=0.0, rng=None, L=1.0):
+    dx = L / n
+    x, y = lattice(n, dx, jitter, rng)
+    pa = fluid_array('fluid', x, y, dx, color=color_fn(x, y))
+    evaluate([pa], interface_groups(['fluid']), KERNEL)
+    return pa, dx
+
+
+@pytest.mark.parametrize('jitter', [0.0, 0.1])
+def test_gradient_of_linear_and_quadratic_fields(jitter, rng):
+    # Interior particles only (the lattice is not periodic for these fields).
+    for fn, grad, tol in [
+        (lambda x, y: 0.3 * x - 0.7 * y, lambda x, y: (0.3 + 0 * x, -0.7 + 0 * y), 0.01),
+        (lambda x, y: x * x + 0.5 * y * y, lambda x, y: (2 * x, y), 0.02),
+    ]:
+        pa, dx = run_field(fn, jitter=jitter, rng=rng)
+        inner = (pa.x > 0.2) & (pa.x < 0.8) & (pa.y > 0.2) & (pa.y < 0.8)
+        gx, gy = grad(pa.x[inner], pa.y[inner])
+        scale = np.max(np.hypot(gx, gy))
+        err = np.max(np.hypot(pa.nx[inner] - gx, pa.ny[inner] - gy)) / scale
+        limit = tol if jitter == 0 else 0.15
+        assert err < limit, (fn, jitter, err)
+
+
+def test_flat_interface_delta_integrates_to_one():
+    n = 40
+    pa, dx = run_field(lambda x, y: (y > 0.5).astype(float), n=n)
+    # per unit length along x, excluding the non-periodic top/bottom edges
+    band = (pa.y > 0.25) & (pa.y < 0.75) & (pa.x > 0.2) & (pa.x < 0.8)
+    length = 0.6
+    S = np.sum((pa.nmag * pa.m / pa.rho)[band]) / length
+    assert abs(S - 1.0) < 0.01, S
+    # normal points into the c = 1 phase, bulk gets none
+    assert np.all(pa.ny[band & (pa.nflag > 0)] > 0)
+    far = np.abs(pa.y - 0.5) > 3 * HDX * dx
+    assert np.all(pa.nflag[far] == 0)
+
+
+def circle_drop(R_over_dx, jitter, rng, R=0.25):
+    dx = R / R_over_dx
+    x, y = rings(R + 12 * dx, dx, jitter, rng)
+    inside = np.hypot(x, y) < R
+    drop = fluid_array('drop', x[inside], y[inside], dx, color=1.0)
+    matrix = fluid_array('matrix', x[~inside], y[~inside], dx, color=0.0)
+    evaluate([drop, matrix], interface_groups(['drop', 'matrix']), KERNEL)
+    return drop, matrix
+
+
+@pytest.mark.parametrize('R_over_dx', [5, 10, 20, 40])
+@pytest.mark.parametrize('jitter', [0.0, 0.05])
+def test_curvature_of_circle(R_over_dx, jitter, rng):
+    R = 0.25
+    drop, matrix = circle_drop(R_over_dx, jitter, rng, R)
+    kappa = np.concatenate([drop.kappa[drop.nflag > 0], matrix.kappa[matrix.nflag > 0]])
+    nmag = np.concatenate([drop.nmag[drop.nflag > 0], matrix.nmag[matrix.nflag > 0]])
+    # |n|-weighted mean curvature: what the CSF force integrates to
+    kbar = np.sum(kappa * nmag) / np.sum(nmag)
+    # measured: 1.1e-2, 3.0e-3, 8e-4, 2e-4 (second order) unperturbed
+    tol = {5: 0.02, 10: 0.006, 20: 0.002, 40: 0.001}[R_over_dx] + (0.02 if jitter else 0)
+    assert abs(kbar * R - 1.0) < tol, (R_over_dx, jitter, kbar * R)
+    if jitter == 0:
+        # every reliable particle sees the curvature of its own circle, 1/r
+        for pa in (drop, matrix):
+            f = pa.nflag > 0
+            assert np.std(pa.kappa[f] * np.hypot(pa.x[f], pa.y[f])) < 0.01
+    # the interface delta integrates to the circumference
+    S = sum(np.sum(pa.nmag * pa.m / pa.rho) for pa in (drop, matrix))
+    assert abs(S / (2 * np.pi * R) - 1.0) < 0.02 + jitter, S / (2 * np.pi * R)

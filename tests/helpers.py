@@ -1,0 +1,59 @@
+"""Small particle sets and an SPHEvaluator wrapper for equation tests."""
+import numpy as np
+from pysph.base.nnps import DomainManager
+from pysph.base.utils import get_particle_array
+from pysph.tools.sph_evaluator import SPHEvaluator
+
+from mpsph.schemes.wcsph import FLUID_PROPS, INTERFACE_PROPS
+
+
+def lattice(n, dx, jitter=0.0, rng=None, origin=0.0):
+    """n × n lattice of spacing dx, cell centred, optionally jittered by jitter·dx."""
+    x, y = np.mgrid[0:n, 0:n] * dx + dx / 2 + origin
+    x, y = x.ravel().astype(float), y.ravel().astype(float)
+    if jitter:
+        x += jitter * dx * rng.uniform(-1, 1, x.size)
+        y += jitter * dx * rng.uniform(-1, 1, y.size)
+    return x, y
+
+
+def rings(r_max, dx, jitter=0.0, rng=None, centre=(0.0, 0.0)):
+    """Particles on concentric rings r_k = (k + 1/2) dx, spacing ~dx along each ring.
+
+    A body-fitted set whose circles are resolved without the staircase of a
+    lattice-cut circle (whose curvature noise grows like R/dx).
+    """
+    xs, ys = [], []
+    for k in range(int(r_max / dx)):
+        r = (k + 0.5) * dx
+        n = max(1, int(round(2 * np.pi * r / dx)))
+        th = 2 * np.pi * (np.arange(n) + 0.5 * (k % 2)) / n
+        xs.append(r * np.cos(th))
+        ys.append(r * np.sin(th))
+    x, y = np.concatenate(xs) + centre[0], np.concatenate(ys) + centre[1]
+    if jitter:
+        x += jitter * dx * rng.uniform(-1, 1, x.size)
+        y += jitter * dx * rng.uniform(-1, 1, y.size)
+    return x, y
+
+
+def fluid_array(name, x, y, dx, hdx=1.0, rho=1.0, color=None):
+    pa = get_particle_array(name=name, x=x, y=y, m=rho * dx * dx, h=hdx * dx, rho=rho)
+    for p in FLUID_PROPS + INTERFACE_PROPS:
+        pa.add_property(p)
+    pa.add_constant('S', 0.0)
+    pa.theta[:] = 1.0 / dx ** 2
+    if color is not None:
+        pa.color[:] = color
+    return pa
+
+
+def evaluate(arrays, groups, kernel, dim=2, domain=None):
+    ev = SPHEvaluator(arrays, groups, dim=dim, kernel=kernel, domain_manager=domain)
+    ev.evaluate()
+    return ev
+
+
+def periodic(L):
+    return DomainManager(xmin=0, xmax=L, ymin=0, ymax=L, periodic_in_x=True,
+                         periodic_in_y=True)
