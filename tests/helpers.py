@@ -37,7 +37,7 @@ def rings(r_max, dx, jitter=0.0, rng=None, centre=(0.0, 0.0)):
     return x, y
 
 
-def fluid_array(name, x, y, dx, hdx=1.0, rho=1.0, color=None):
+def fluid_array(name, x, y, dx, hdx=1.5, rho=1.0, color=None):
     pa = get_particle_array(name=name, x=x, y=y, m=rho * dx * dx, h=hdx * dx, rho=rho)
     for p in FLUID_PROPS + INTERFACE_PROPS:
         pa.add_property(p)

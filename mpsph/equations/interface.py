@@ -19,46 +19,58 @@ from pysph.sph.equation import Equation
 
 
 class ColorGradientNumberDensity(Equation):
-    r"""**Colour gradient (interface normal), difference form with Ω_a**
+    r"""**Colour gradient (interface normal), difference form, renormalised volume**
 
     Lecture [Pozorski2023]_ :math:`\mathbf{n}_a = \sum_b c_b \nabla_a W_{ab}
-    \Omega_b`, coded in its zero-order-consistent difference form with the
-    destination's volume:
+    \Omega_b`, coded in its zero-order-consistent difference form with a
+    first-moment renormalised volume in place of :math:`\Omega_b`:
 
     .. math::
 
-        \mathbf{n}_a = \Omega_a \sum_b (c_b - c_a) \nabla_a W_{ab},
-        \qquad \Omega_a = m_a/\rho_a = 1/\Theta_a .
+        \mathbf{n}_a = \frac{d}{\sum_b (\mathbf{r}_b - \mathbf{r}_a)\cdot
+        \nabla_a W_{ab}} \sum_b (c_b - c_a) \nabla_a W_{ab} .
 
-    Why this form: the difference makes :math:`\mathbf{n}` vanish exactly
-    wherever the colour is uniform (the bulk of each phase, next to walls
-    and in disordered particle sets), which the plain sum does only on a
-    perfect lattice; and :math:`\Omega_a` instead of :math:`\Omega_b` lets
-    the normal be computed in the same neighbour pass as Θ (Θ_b is not known
-    yet there), saving one pass per step. Θ is phase independent, so
-    :math:`\Omega_a \approx \Omega_b` at any density ratio.
-    :math:`|\mathbf{n}_a|` is the CSF surface delta :math:`\delta_s`.
+    On a lattice :math:`\sum_b (\mathbf{r}_b-\mathbf{r}_a)\cdot\nabla_a
+    W_{ab} = d/\Omega_a` up to the kernel's sampling error, so this is
+    :math:`\Omega_a\sum_b(c_b-c_a)\nabla_a W_{ab}` made exact for linear
+    fields. Why: (i) the difference makes :math:`\mathbf{n}` vanish exactly
+    wherever the colour is uniform (bulk, walls, disordered sets); (ii) the
+    renormalisation removes the kernel's lattice error from
+    :math:`\delta_S = |\mathbf{n}|` (measured: −0.8 % for the Wendland C4
+    kernel at h = 1.5Δx, −3.6 % at 1.3Δx), which would otherwise bias the
+    Laplace jump by the same amount; (iii) it needs no :math:`\Omega_b`, so
+    the normal is computed in the same neighbour pass as Θ, saving one pass
+    per step. Θ is phase independent, so the volumes do not depend on the
+    density ratio.
 
-    Properties: ``d_color``, ``s_color``, ``d_nx, d_ny, d_nz``, ``d_rho``,
-    ``d_m``.
+    Properties: ``d_color``, ``s_color``, ``d_nx, d_ny, d_nz``, ``d_cden``.
     """
 
-    def initialize(self, d_idx, d_nx, d_ny, d_nz):
+    def __init__(self, dest, sources, dim=2):
+        self.dim = dim
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_nx, d_ny, d_nz, d_cden):
         d_nx[d_idx] = 0.0
         d_ny[d_idx] = 0.0
         d_nz[d_idx] = 0.0
+        d_cden[d_idx] = 0.0
 
-    def loop(self, d_idx, d_color, d_nx, d_ny, d_nz, s_idx, s_color, DWIJ):
+    def loop(self, d_idx, d_color, d_nx, d_ny, d_nz, d_cden, s_idx, s_color,
+             DWIJ, XIJ):
         dc = s_color[s_idx] - d_color[d_idx]
         d_nx[d_idx] += dc * DWIJ[0]
         d_ny[d_idx] += dc * DWIJ[1]
         d_nz[d_idx] += dc * DWIJ[2]
+        d_cden[d_idx] -= XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
 
-    def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_m, d_rho):
-        omega = d_m[d_idx] / d_rho[d_idx]
-        d_nx[d_idx] *= omega
-        d_ny[d_idx] *= omega
-        d_nz[d_idx] *= omega
+    def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_cden):
+        vol = 0.0
+        if d_cden[d_idx] > 1e-12:
+            vol = self.dim / d_cden[d_idx]
+        d_nx[d_idx] *= vol
+        d_ny[d_idx] *= vol
+        d_nz[d_idx] *= vol
 
 
 class UnitNormalThreshold(Equation):
@@ -84,7 +96,7 @@ class UnitNormalThreshold(Equation):
     d_nhy, d_nhz``, ``d_h``.
     """
 
-    def __init__(self, dest, sources, epsilon=0.05):
+    def __init__(self, dest, sources, epsilon=0.02):
         self.epsilon = epsilon
         super().__init__(dest, sources)
 

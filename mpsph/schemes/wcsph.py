@@ -49,7 +49,7 @@ FLUID_PROPS = [
     'theta', 'p', 'mu', 'color', 'arho', 'rhon', 'x0', 'y0', 'z0', 'u0', 'v0',
     'w0', 'au', 'av', 'aw']
 INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
-                   'kappa', 'kden', 'knn']
+                   'kappa', 'kden', 'knn', 'cden']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
 OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta',
                 'pid', 'gid', 'tag', 'color']
@@ -135,8 +135,8 @@ class ThetaWCSPHScheme(Scheme):
 
     def __init__(self, phases, walls=(), dim=2, dx=None, sigma=None,
                  gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
-                 p_b=0.0, kernel='QuinticSpline', hdx=1.0, dt_factor=1.0,
-                 normal_epsilon=0.05, csf_density_scaling=True,
+                 p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
+                 normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
@@ -252,9 +252,9 @@ class ThetaWCSPHScheme(Scheme):
                            dest='dt_factor',
                            help='Factor on the scheme time-step limit, (0, 2].')
         group.add_argument('--kernel', choices=KERNELS, default=None,
-                           help='SPH kernel (default QuinticSpline).')
+                           help='SPH kernel (default WendlandQuintic).')
         group.add_argument('--hdx', type=float, default=None,
-                           help='h/dx ratio, 1..3 (default 1.0; support 3h for the quintic spline).')
+                           help='h/dx ratio, 1..3 (default 1.5).')
         group.add_argument('--normal-epsilon', type=float, default=None,
                            dest='normal_epsilon',
                            help='Threshold on |n|h for reliable normals (0, 1).')
@@ -370,7 +370,8 @@ class ThetaWCSPHScheme(Scheme):
             g1.append(TaitEOSPhase(dest=name, sources=None, rho0=ph.rho0,
                                    c0=ph.c0, gamma=ph.gamma, p_b=self.p_b))
             if name in st_phases:
-                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases))
+                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases,
+                                                      dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
         for w in walls:

@@ -1,0 +1,77 @@
+"""Every case runs a few steps on every CPU backend and writes results.json (tier c)."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+from mpsph.cli import case_modules, load_case, run_case
+from tests.conftest import opencl_available
+
+SMALL = {'static_drop': ['--nx', '6'], 'squircle': ['--nx', '8'],
+         'layered_poiseuille': ['--nx', '8']}
+KEYS = {'case', 'parameters', 'particles', 'steps', 'wall_time_s', 'backend',
+        'metrics', 'reference', 'errors'}
+
+
+def test_every_case_is_listed_and_has_a_small_setup():
+    assert set(case_modules()) == set(SMALL)
+    for name in case_modules():
+        app = load_case(name)
+        assert app.title and app.runtime and app.case_name == name
+
+
+def run_small(name, tmp_path, extra=(), steps=5):
+    out = tmp_path / name
+    app = run_case(name, SMALL[name] + ['--max-steps', str(steps), '-d', str(out), '-q']
+                   + list(extra))
+    with open(out / 'results.json') as f:
+        res = json.load(f)
+    return app, res, out
+
+
+@pytest.mark.parametrize('name', sorted(SMALL))
+def test_case_runs_on_cython(name, tmp_path):
+    app, res, out = run_small(name, tmp_path)
+    assert KEYS <= set(res)
+    assert res['case'] == name and res['steps'] == 5 and res['backend'] == 'cython'
+    assert all(np.isfinite(v) for v in res['errors'].values())
+    assert any(f.endswith('.png') for f in os.listdir(out))
+
+
+@pytest.mark.opencl
+@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.parametrize('name', sorted(SMALL))
+def test_case_runs_on_opencl(name, tmp_path):
+    app, res, out = run_small(name, tmp_path, ['--opencl', '--use-double'])
+    assert res['backend'] == 'opencl' and res['steps'] == 5
+    assert all(np.isfinite(v) for v in res['errors'].values())
+
+
+def real_sorted(pa):
+    real = pa.tag == 0
+    order = np.argsort(pa.gid[real])
+    return {p: getattr(pa, p)[real][order] for p in ('x', 'y', 'u', 'v', 'p', 'rho')}
+
+
+@pytest.mark.opencl
+@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+def test_opencl_matches_openmp_after_50_steps(tmp_path):
+    """Same particles, double precision: fields agree to <= 1e-8 after 50 steps."""
+    from pysph.solver.utils import load
+    runs = {}
+    for label, extra in (('omp', ['--openmp']), ('ocl', ['--opencl', '--use-double'])):
+        out = tmp_path / label
+        run_case('static_drop', ['--nx', '6', '--max-steps', '50', '-d', str(out), '-q']
+                 + extra)
+        files = sorted(f for f in os.listdir(out) if f.endswith('.hdf5'))
+        runs[label] = load(str(out / files[-1]))['arrays']
+    for name in ('drop', 'matrix'):
+        a, b = real_sorted(runs['omp'][name]), real_sorted(runs['ocl'][name])
+        assert a['x'].size == b['x'].size
+        for prop in a:
+            scale = max(np.max(np.abs(a[prop])), 1e-30)
+            if prop in ('u', 'v'):
+                scale = max(scale, 1e-3)
+            diff = np.max(np.abs(a[prop] - b[prop])) / scale
+            assert diff <= 1e-8, (name, prop, diff)

@@ -1,0 +1,76 @@
+"""Bad input fails before code generation with the parameter's name and range (tier: errors)."""
+import pytest
+
+from mpsph.cli import load_case
+from mpsph.schemes import Phase, ThetaWCSPHScheme
+from mpsph.validate import ParameterError
+
+
+@pytest.mark.parametrize('kw, name', [
+    (dict(rho0=-1, mu=1, c0=1), 'w.rho0'),
+    (dict(rho0=1, mu=-0.1, c0=1), 'w.mu'),
+    (dict(rho0=1, mu=1, c0=0), 'w.c0'),
+    (dict(rho0=1, mu=1, c0=1, gamma=0.5), 'w.gamma'),
+    (dict(rho0=float('nan'), mu=1, c0=1), 'w.rho0'),
+])
+def test_phase_parameters(kw, name):
+    with pytest.raises(ParameterError, match=name.replace('.', r'\.')):
+        Phase('w', **kw)
+
+
+def two_phases():
+    return [Phase('a', 1, 0.1, 10), Phase('b', 1, 0.1, 10)]
+
+
+@pytest.mark.parametrize('kw, pattern', [
+    (dict(sigma={('a', 'x'): 1.0}), "unknown phase 'x'"),
+    (dict(sigma={('a', 'b'): -1.0}), 'sigma'),
+    (dict(sigma={('a', 'a'): 1.0}), 'pairs of two different phases'),
+    (dict(hdx=5.0), "'hdx' must satisfy 1.0 <= hdx <= 3.0"),
+    (dict(hdx=0.5), "'hdx'"),
+    (dict(density='foo'), "'density' must be one of"),
+    (dict(kernel='Nope'), "'kernel'"),
+    (dict(dt_factor=0.0), "'dt_factor'"),
+    (dict(dt_factor=3.0), "'dt_factor'"),
+    (dict(delta=2.0), "'delta'"),
+    (dict(dim=4), "'dim'"),
+    (dict(dx=-0.1), "'dx'"),
+    (dict(gravity=(0, float('inf'), 0)), r"gravity\[1\]"),
+    (dict(normal_epsilon=0.0), "'normal_epsilon'"),
+    (dict(p_b=-1.0), "'p_b'"),
+    (dict(free_surface=True), 'single phase'),
+])
+def test_scheme_parameters(kw, pattern):
+    kw = {'dx': 0.01, **kw}
+    with pytest.raises(ParameterError, match=pattern):
+        ThetaWCSPHScheme(two_phases(), **kw)
+
+
+def test_duplicate_names_and_no_phases():
+    with pytest.raises(ParameterError, match='unique'):
+        ThetaWCSPHScheme([Phase('a', 1, 1, 1), Phase('a', 2, 1, 1)], dx=0.1)
+    with pytest.raises(ParameterError, match='at least one'):
+        ThetaWCSPHScheme([], dx=0.1)
+    with pytest.raises(ParameterError, match='phase name'):
+        Phase('not a name', 1, 1, 1)
+
+
+@pytest.mark.parametrize('case, args, pattern', [
+    ('static_drop', ['--nx', '2'], "'nx' must satisfy 4"),
+    ('static_drop', ['--nx', '100000'], "'nx'"),
+    ('static_drop', ['--sigma', '-1'], "'sigma'"),
+    ('static_drop', ['--density-ratio', '0.5'], "'density_ratio'"),
+    ('static_drop', ['--hdx', '9'], "'hdx'"),
+    ('squircle', ['--mu', '0'], "'mu'"),
+    ('layered_poiseuille', ['--interface', '1.5'], "'interface'"),
+    ('layered_poiseuille', ['--mu2', '-3'], "'mu2'"),
+])
+def test_case_options_fail_before_code_generation(case, args, pattern, tmp_path, monkeypatch):
+    import pysph.sph.acceleration_eval as ae
+
+    def no_codegen(*a, **k):
+        raise AssertionError('code generation reached before the parameter check')
+    monkeypatch.setattr(ae.AccelerationEval, '__init__', no_codegen)
+    app = load_case(case)()
+    with pytest.raises(ParameterError, match=pattern):
+        app.setup(args + ['-d', str(tmp_path), '-q'])
