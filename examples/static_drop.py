@@ -119,13 +119,14 @@ class StaticDrop(MpsphCase):
         dp = float(np.mean(dps))
         dp_exact = laplace_pressure_jump(sigma, R, 2)
         ca = [rec['umax'] * mu / sigma for rec in hist]
-        metrics = {'laplace_dp': dp, 'laplace_dp_std': float(np.std(dps)), 'capillary_number_max': max(ca[1:] or ca),
+        metrics = {'laplace_dp': dp, 'laplace_dp_std': float(np.std(dps)),
+                   'capillary_number_max': max(ca),
                    'capillary_number_final': ca[-1],
                    'capillary_number_t': [rec['t'] for rec in hist],
                    'capillary_number': ca,
                    'momentum_rel': max(
                        float(np.linalg.norm(rec['momentum'])) /
-                       max(rec['momentum_abs'], 1e-300) for rec in hist[1:] or hist)}
+                       max(rec['momentum_abs'], 1e-300) for rec in hist)}
         reference = {'laplace_dp': dp_exact, 'capillary_number': 0.0}
         errors = {'laplace_dp': abs(dp - dp_exact) / dp_exact,
                   'capillary_number': metrics['capillary_number_max']}

@@ -66,12 +66,13 @@ class MpsphCase(Application):
         return [pa for pa in self.particles if pa.name in self.scheme.fluids]
 
     def post_step(self, solver):
-        if solver.count % self.history_every:
-            return
-        self.record_history(solver)
+        # PySPH calls this before it increments solver.count
+        step = solver.count + 1
+        if step % self.history_every == 0:
+            self.record_history(solver, step)
 
-    def record_history(self, solver):
-        rec = {'t': float(solver.t), 'step': int(solver.count)}
+    def record_history(self, solver, step):
+        rec = {'t': float(solver.t), 'step': int(step)}
         umax = 0.0
         mom = np.zeros(3)
         mabs = 0.0
@@ -114,12 +115,11 @@ class MpsphCase(Application):
         super().setup(argv)
 
     def solve(self):
-        self.record_history(self.solver)
         t0 = time.perf_counter()
         super().solve()
         self.wall_time = time.perf_counter() - t0
-        if self.solver.count % self.history_every:
-            self.record_history(self.solver)
+        if not self.history or self.history[-1]['step'] != self.solver.count:
+            self.record_history(self.solver, self.solver.count)
         self._save_history()
 
     def _save_history(self):

@@ -14,8 +14,18 @@ References
 """
 import numpy
 from compyle.api import declare
-from pysph.base.reduce_array import parallel_reduce_array, serial_reduce_array
+from pysph.base.reduce_array import (dummy_reduce_array, mpi_reduce_array,
+                                     serial_reduce_array)
 from pysph.sph.equation import Equation
+
+# ``reduce`` runs as Python on the GPU backends: pick the reduction PySPH's
+# generated Cython would pick (MPI only when running on several ranks).
+try:
+    from mpi4py import MPI
+    parallel_reduce_array = (mpi_reduce_array if MPI.COMM_WORLD.Get_size() > 1
+                             else dummy_reduce_array)
+except ImportError:
+    parallel_reduce_array = dummy_reduce_array
 
 
 class ColorGradientNumberDensity(Equation):
@@ -261,3 +271,5 @@ class InterfaceLength(Equation):
         dS = dst.nmag * dst.m / dst.rho
         dst.S[0] = serial_reduce_array(numpy.where(dst.tag == 0, dS, 0.0), 'sum')
         dst.S[:] = parallel_reduce_array(dst.S, 'sum')
+        if dst.gpu is not None:
+            dst.gpu.push('S')

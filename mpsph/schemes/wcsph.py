@@ -24,6 +24,7 @@ Groups per evaluation (only the ones a scene needs are built):
 """
 import math
 
+import numpy as np
 from pysph.sph.equation import Group
 from pysph.sph.scheme import Scheme
 
@@ -274,57 +275,69 @@ class ThetaWCSPHScheme(Scheme):
     # ------------------------------------------------------------------
     # particles
     def make_phase_array(self, name, color=None, **coords):
-        """Particle array for phase ``name`` on a lattice of spacing ``dx``."""
-        from pysph.base.utils import get_particle_array
+        """Particle array for phase ``name`` on a lattice of spacing ``dx``.
+
+        Every property gets its value before the array is created: with a GPU
+        backend PySPH copies the array to the device at creation.
+        """
         ph = self.phase(name)
-        pa = get_particle_array(name=name, **coords)
-        pa.m[:] = ph.rho0 * self.dx ** self.dim
-        pa.h[:] = self.h
-        pa.rho[:] = ph.rho0
-        self.setup_properties([pa], clean=False)
-        pa.mu[:] = ph.mu
-        pa.theta[:] = 1.0 / self.dx ** self.dim
-        if color is not None:
-            pa.color[:] = color
-        elif self.interface is not None:
-            pa.color[:] = 1.0 if name == self.interface[0] else 0.0
-        return pa
+        n = len(coords['x'])
+        if color is None:
+            color = (1.0 if self.interface is not None
+                     and name == self.interface[0] else 0.0)
+        values = dict(m=ph.rho0 * self.dx ** self.dim, h=self.h, rho=ph.rho0,
+                      mu=ph.mu, theta=1.0 / self.dx ** self.dim, color=color)
+        return self._make_array(name, n, values, coords)
 
     def make_wall_array(self, name, **coords):
-        """Dummy-wall particle array ``name`` (set u, v, w for a moving wall)."""
-        from pysph.base.utils import get_particle_array
-        pa = get_particle_array(name=name, **coords)
+        """Dummy-wall particle array ``name`` (pass u, v, w for a moving wall)."""
         rho_ref = self.phases[0].rho0
-        pa.m[:] = rho_ref * self.dx ** self.dim
-        pa.h[:] = self.h
-        pa.rho[:] = rho_ref
-        self.setup_properties([pa], clean=False)
-        pa.theta[:] = 1.0 / self.dx ** self.dim
+        values = dict(m=rho_ref * self.dx ** self.dim, h=self.h, rho=rho_ref,
+                      theta=1.0 / self.dx ** self.dim)
+        return self._make_array(name, len(coords['x']), values, coords)
+
+    def _make_array(self, name, n, values, coords):
+        from pysph.base.utils import get_particle_array
+        props = {k: np.asarray(v, dtype=float) * np.ones(n)
+                 for k, v in coords.items()}
+        for k, v in values.items():
+            props[k] = np.asarray(v, dtype=float) * np.ones(n)
+        for k in self._required_props(name):
+            props.setdefault(k, np.zeros(n))
+        constants = {'S': 0.0} if name in self.fluids else None
+        pa = get_particle_array(name=name, constants=constants, **props)
+        pa.set_output_arrays(self._output_props(name))
         return pa
 
+    def _required_props(self, name):
+        if name in self.fluids:
+            props = list(FLUID_PROPS)
+            if self.interface is not None and name in self.interface[:2]:
+                props += INTERFACE_PROPS
+            if self.free_surface:
+                props.append('shep')
+            return props
+        return list(WALL_PROPS)
+
+    def _output_props(self, name):
+        if name in self.fluids:
+            extra = (['nx', 'ny', 'nmag', 'kappa'] if self.interface is not None
+                     and name in self.interface[:2] else [])
+            return OUTPUT_PROPS + extra
+        return ['x', 'y', 'z', 'u', 'v', 'w', 'p', 'theta', 'm', 'h', 'rho',
+                'pid', 'gid', 'tag']
+
     def setup_properties(self, particles, clean=True):
+        """Add the properties this scheme needs (arrays made elsewhere)."""
         for pa in particles:
-            if pa.name in self.fluids:
-                props = list(FLUID_PROPS)
-                if self.interface is not None and pa.name in self.interface[:2]:
-                    props += INTERFACE_PROPS
-                if self.free_surface:
-                    props.append('shep')
-                for p in props:
-                    if p not in pa.properties:
-                        pa.add_property(p)
-                if 'S' not in pa.constants:
-                    pa.add_constant('S', 0.0)
-                out = OUTPUT_PROPS + (['nx', 'ny', 'nmag', 'kappa']
-                                      if 'nmag' in pa.properties else [])
-                pa.set_output_arrays(out)
-            elif pa.name in self.solids:
-                for p in WALL_PROPS:
-                    if p not in pa.properties:
-                        pa.add_property(p)
-                pa.set_output_arrays(['x', 'y', 'z', 'u', 'v', 'w', 'p',
-                                      'theta', 'm', 'h', 'rho', 'pid', 'gid',
-                                      'tag'])
+            if pa.name not in self.fluids + self.solids:
+                continue
+            for p in self._required_props(pa.name):
+                if p not in pa.properties:
+                    pa.add_property(p)
+            if pa.name in self.fluids and 'S' not in pa.constants:
+                pa.add_constant('S', 0.0)
+            pa.set_output_arrays(self._output_props(pa.name))
 
     # ------------------------------------------------------------------
     # solver and equations
