@@ -96,8 +96,7 @@ class Squircle(MpsphCase):
         L = 2 * p['side']
         arrays = [last['arrays']['drop'], last['arrays']['matrix']]
         ngrid = max(64, 4 * int(round(L / (p['side'] / p['nx']))))
-        X, Y, C = grid_field(arrays, 'color', (0, L), (0, L), ngrid,
-                             domain_manager=self.create_domain())
+        X, Y, C = grid_field(arrays, 'color', (0, L), (0, L), ngrid, periodic=True)
         lines = contour_lines(X, Y, C, 0.5)
         closed = max(lines, key=len)
         area, centre = polygon_area_centroid(closed)

@@ -57,3 +57,24 @@ def evaluate(arrays, groups, kernel, dim=2, domain=None):
 def periodic(L):
     return DomainManager(xmin=0, xmax=L, ymin=0, ymax=L, periodic_in_x=True,
                          periodic_in_y=True)
+
+
+def run_cli(case, args, out):
+    """Run ``mpsph run case args`` in a fresh interpreter; return (results, history).
+
+    A fresh process per run: compyle's backend configuration (OpenMP, OpenCL,
+    double precision) is process-global and must not leak between tests.
+    """
+    import json
+    import os
+    import subprocess
+    import sys
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case] + list(args) + ['-d', str(out), '-q']
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    with open(os.path.join(out, 'results.json')) as f:
+        results = json.load(f)
+    with open(os.path.join(out, 'history.json')) as f:
+        history = json.load(f)
+    return results, history

@@ -306,6 +306,11 @@ class ThetaWCSPHScheme(Scheme):
             props.setdefault(k, np.zeros(n))
         constants = {'S': 0.0} if name in self.fluids else None
         pa = get_particle_array(name=name, constants=constants, **props)
+        # serial runs leave gid unset; number the particles so that runs on
+        # different backends (which reorder particles) can be compared
+        pa.gid[:] = np.arange(n)
+        if pa.gpu is not None:
+            pa.gpu.push('gid')
         pa.set_output_arrays(self._output_props(name))
         return pa
 

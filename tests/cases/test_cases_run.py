@@ -1,12 +1,12 @@
 """Every case runs a few steps on every CPU backend and writes results.json (tier c)."""
-import json
 import os
 
 import numpy as np
 import pytest
 
-from mpsph.cli import case_modules, load_case, run_case
+from mpsph.cli import case_modules, load_case
 from tests.conftest import opencl_available
+from tests.helpers import run_cli
 
 SMALL = {'static_drop': ['--nx', '6'], 'squircle': ['--nx', '8'],
          'layered_poiseuille': ['--nx', '8']}
@@ -23,16 +23,13 @@ def test_every_case_is_listed_and_has_a_small_setup():
 
 def run_small(name, tmp_path, extra=(), steps=5):
     out = tmp_path / name
-    app = run_case(name, SMALL[name] + ['--max-steps', str(steps), '-d', str(out), '-q']
-                   + list(extra))
-    with open(out / 'results.json') as f:
-        res = json.load(f)
-    return app, res, out
+    res, _ = run_cli(name, SMALL[name] + ['--max-steps', str(steps)] + list(extra), out)
+    return res, out
 
 
 @pytest.mark.parametrize('name', sorted(SMALL))
 def test_case_runs_on_cython(name, tmp_path):
-    app, res, out = run_small(name, tmp_path)
+    res, out = run_small(name, tmp_path)
     assert KEYS <= set(res)
     assert res['case'] == name and res['steps'] == 5 and res['backend'] == 'cython'
     assert all(np.isfinite(v) for v in res['errors'].values())
@@ -43,7 +40,7 @@ def test_case_runs_on_cython(name, tmp_path):
 @pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
 @pytest.mark.parametrize('name', sorted(SMALL))
 def test_case_runs_on_opencl(name, tmp_path):
-    app, res, out = run_small(name, tmp_path, ['--opencl', '--use-double'])
+    res, out = run_small(name, tmp_path, ['--opencl', '--use-double'])
     assert res['backend'] == 'opencl' and res['steps'] == 5
     assert all(np.isfinite(v) for v in res['errors'].values())
 
@@ -62,8 +59,7 @@ def test_opencl_matches_openmp_after_50_steps(tmp_path):
     runs = {}
     for label, extra in (('omp', ['--openmp']), ('ocl', ['--opencl', '--use-double'])):
         out = tmp_path / label
-        run_case('static_drop', ['--nx', '6', '--max-steps', '50', '-d', str(out), '-q']
-                 + extra)
+        run_cli('static_drop', ['--nx', '6', '--max-steps', '50'] + extra, out)
         files = sorted(f for f in os.listdir(out) if f.endswith('.hdf5'))
         runs[label] = load(str(out / files[-1]))['arrays']
     for name in ('drop', 'matrix'):

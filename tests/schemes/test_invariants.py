@@ -1,16 +1,17 @@
-"""Invariants of the scheme (tier b): mass, momentum, pairwise antisymmetry, rest stays at rest."""
+"""Invariants of the scheme (tier b): mass, momentum, pairwise antisymmetry."""
+import os
+
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic
 from pysph.sph.equation import Group
 
-from mpsph.cli import run_case
 from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.eos import TaitEOSPhase
 from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
                                        SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import PressureForceNumberDensity, ViscousForceHarmonicMean
-from tests.helpers import evaluate, fluid_array, lattice, rings
+from tests.helpers import evaluate, fluid_array, lattice, rings, run_cli
 
 KERNEL = WendlandQuintic(dim=2)
 
@@ -90,13 +91,15 @@ def test_csf_net_force_is_a_discretisation_error(R_over_dx, rng):
 def test_periodic_static_drop_conserves_mass_and_momentum(tmp_path):
     """500 steps of the symmetric periodic drop in double precision: the net CSF force
     cancels by the symmetry of the set, so total momentum stays at round-off."""
-    app = run_case('static_drop', ['--nx', '10', '--max-steps', '500', '-d',
-                                   str(tmp_path), '-q'])
-    assert app.solver.count == 500
-    drop, matrix = app.particles
-    for pa, n0 in ((drop, 316), (matrix, 1600 - 316)):
-        real = pa.tag == 0
-        assert real.sum() == n0
-        assert np.all(pa.m[real] == pa.m[real][0])
-    mom = max(np.linalg.norm(r['momentum']) / r['momentum_abs'] for r in app.history)
+    from pysph.solver.utils import load
+    res, run = run_cli('static_drop', ['--nx', '10', '--max-steps', '500'], tmp_path)
+    assert res['steps'] == 500
+    files = sorted(f for f in os.listdir(tmp_path) if f.endswith('.hdf5'))
+    first = load(str(tmp_path / files[0]))['arrays']
+    last = load(str(tmp_path / files[-1]))['arrays']
+    for name in ('drop', 'matrix'):
+        a, b = first[name], last[name]
+        assert np.sum(a.tag == 0) == np.sum(b.tag == 0) == res['particles'][name]
+        assert np.sum(a.m[a.tag == 0]) == np.sum(b.m[b.tag == 0])
+    mom = max(np.linalg.norm(r['momentum']) / r['momentum_abs'] for r in run['history'])
     assert mom <= 1e-10, mom
