@@ -88,8 +88,17 @@ class LayeredPoiseuille(MpsphCase):
         phases = [Phase('lower', self.rho1, self.mu1, c0),
                   Phase('upper', self.rho2, self.mu2,
                         c0 * math.sqrt(self.rho1 / self.rho2))]
+        kw = {}
+        # The viscous Laplacian needs a well-sampled kernel: on a lattice the
+        # quintic spline at h = dx has a 0.07 % moment error against 0.8 % for
+        # the scheme's default Wendland C4 at h = 1.5 dx (L_inf 1.6 % vs 3.4 %
+        # at nx = 20). Explicit --kernel/--hdx options win.
+        if self.options.kernel is None:
+            kw['kernel'] = 'QuinticSpline'
+        if self.options.hdx is None:
+            kw['hdx'] = 1.0
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(self.g, 0, 0),
-                              tf=self.t_end, pfreq=10 ** 9)
+                              tf=self.t_end, pfreq=10 ** 9, **kw)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_domain(self):

@@ -42,6 +42,10 @@ class StaticDrop(MpsphCase):
         group.add_argument('--mach-factor', type=float, default=10.0,
                            dest='mach_factor',
                            help='c0 / sqrt(σ/(ρR)), the inverse capillary Mach number.')
+        group.add_argument('--c-ratio', type=float, default=1.0, dest='c_ratio',
+                           help='c0_matrix / c0_drop, 0.1..100; sqrt(density ratio) '
+                                'gives both phases the same stiffness ρ0c²/γ '
+                                '(Colagrossi & Landrini 2003) at a smaller time step.')
         group.add_argument('--t-end', type=float, default=0.5, dest='t_end',
                            help='End time (in units of the default problem).')
 
@@ -55,6 +59,7 @@ class StaticDrop(MpsphCase):
         self.mu_ratio = check_range('viscosity_ratio', o.viscosity_ratio, lo=1e-3, hi=1e4)
         self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
         self.t_end = check_positive('t_end', o.t_end)
+        self.c_ratio = check_range('c_ratio', o.c_ratio, lo=0.1, hi=100.0)
         self.L = 4.0 * self.R
         self.dx = self.R / self.nx
         self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R))
@@ -62,7 +67,8 @@ class StaticDrop(MpsphCase):
     def case_parameters(self):
         return dict(nx=self.nx, radius=self.R, sigma=self.sigma, rho=self.rho,
                     mu=self.mu, density_ratio=self.ratio,
-                    viscosity_ratio=self.mu_ratio, c0=self.c0, t_end=self.t_end,
+                    viscosity_ratio=self.mu_ratio, c0=self.c0, c_ratio=self.c_ratio,
+                    t_end=self.t_end,
                     density=self.scheme.density, kernel=self.scheme.kernel,
                     hdx=self.scheme.hdx)
 
@@ -73,14 +79,12 @@ class StaticDrop(MpsphCase):
 
     def configure_scheme(self):
         rho_m = self.rho / self.ratio
-        # Equal stiffness ρ0 c²/γ in both phases (Colagrossi & Landrini 2003).
         phases = [Phase('drop', self.rho, self.mu, self.c0),
                   Phase('matrix', rho_m, self.mu / self.mu_ratio,
-                        self.c0 * math.sqrt(self.ratio))]
+                        self.c0 * self.c_ratio)]
         self.scheme.configure(
             phases=phases, dx=self.dx, sigma={('drop', 'matrix'): self.sigma},
-            tf=self.t_end, p_b=0.0 if self.ratio == 1 else 0.0,
-            pfreq=10 ** 9)
+            tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_domain(self):

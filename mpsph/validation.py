@@ -1,0 +1,120 @@
+"""``mpsph validate``: every case at three resolutions -> ``docs/validation/``.
+
+Each run is ``mpsph run CASE --nx N ...`` in its own process (so the backend
+configuration cannot leak between runs); the table lists the errors of
+``results.json``, the observed order between successive resolutions
+(log2 of the error ratio when nx doubles), particles, steps and cost.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+# case: (list of (label, extra args)), resolutions, error keys to tabulate
+PLAN = {
+    'static_drop': ([('ratio 1', ['--t-end', '0.5']),
+                     ('ratio 1000', ['--t-end', '0.2', '--density-ratio', '1000',
+                                     '--viscosity-ratio', '100', '--c-ratio', '31.6228'])],
+                    [10, 20, 40], ['laplace_dp', 'capillary_number']),
+    'squircle': ([('', [])], [10, 20, 40], ['radius', 'S_contour', 'S_sph', 'circularity']),
+    'layered_poiseuille': ([('', [])], [10, 20, 40], ['linf', 'l2']),
+}
+QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille': [10, 20]}
+SKIP = {('static_drop', 'ratio 1000', 40)}   # ~1 h on one core; not in the default plan
+
+
+def run_one(case, nx, extra, workdir):
+    out = os.path.join(workdir, f'{case}_nx{nx}' + ('_' + '_'.join(extra).replace('-', '')
+                                                     if extra else ''))
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx), '-d', out, '-q'] + extra
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        return {'case': case, 'failed': proc.stderr[-1500:]}, out
+    with open(os.path.join(out, 'results.json')) as f:
+        res = json.load(f)
+    res['total_s'] = time.perf_counter() - t0
+    return res, out
+
+
+def order(e_coarse, e_fine):
+    if e_coarse and e_fine and e_coarse > 0 and e_fine > 0:
+        return math.log2(e_coarse / e_fine)
+    return None
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog='mpsph validate', description=__doc__)
+    ap.add_argument('--out', default='docs/validation', help='Report directory.')
+    ap.add_argument('--work', default='validation_runs', help='Where the runs go.')
+    ap.add_argument('--quick', action='store_true', help='Two coarse resolutions only.')
+    ap.add_argument('--cases', nargs='*', default=sorted(PLAN), choices=sorted(PLAN))
+    args = ap.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    table = []
+    for case in args.cases:
+        variants, nxs, keys = PLAN[case]
+        if args.quick:
+            nxs = QUICK_NX[case]
+        for label, extra in variants:
+            prev = None
+            for nx in nxs:
+                if (case, label, nx) in SKIP:
+                    continue
+                res, out = run_one(case, nx, extra, args.work)
+                row = {'case': case, 'variant': label, 'nx': nx, 'result': res}
+                if 'failed' not in res:
+                    for f in os.listdir(out):
+                        if f.endswith('.png'):
+                            tag = f'{case}{"_" + label.replace(" ", "") if label else ""}_nx{nx}.png'
+                            shutil.copy(os.path.join(out, f), os.path.join(args.out, tag))
+                    if prev is not None:
+                        row['order'] = {k: order(prev['errors'].get(k), res['errors'].get(k))
+                                        for k in keys}
+                    prev = res
+                table.append(row)
+                print(case, label, nx, 'failed' if 'failed' in res else
+                      {k: res['errors'].get(k) for k in keys}, flush=True)
+                write_report(table, args.out)
+    return 0
+
+
+def write_report(table, outdir):
+    with open(os.path.join(outdir, 'validation.json'), 'w') as f:
+        json.dump(table, f, indent=1)
+    lines = ['# Validation report', '',
+             'Written by `mpsph validate` (one process per run, serial Cython backend, '
+             'one core of the 2-core CI machine kind). Errors are relative and '
+             'dimensionless; "order" is log2(error(nx/2)/error(nx)).', '']
+    for case in dict.fromkeys(r['case'] for r in table):
+        rows = [r for r in table if r['case'] == case]
+        keys = PLAN[case][2]
+        lines += [f'## {case}', '',
+                  '| variant | nx | particles | steps | ms/step | µs/particle-step | '
+                  + ' | '.join(keys) + ' | order |',
+                  '|' + '---|' * (6 + len(keys))]
+        for r in rows:
+            res = r['result']
+            if 'failed' in res:
+                lines.append(f"| {r['variant']} | {r['nx']} | failed | | | | " +
+                             ' | '.join('' for _ in keys) + ' | |')
+                continue
+            n = sum(res['particles'].get(k, 0) for k in res['particles']
+                    if k not in ('wall',))
+            tps = res['time_per_step_s'] or 0.0
+            errs = ' | '.join(f"{res['errors'].get(k, float('nan')):.3g}" for k in keys)
+            od = r.get('order')
+            ods = ', '.join(f'{k}: {v:.2f}' for k, v in od.items() if v is not None) if od else ''
+            lines.append(f"| {r['variant']} | {r['nx']} | {n} | {res['steps']} | "
+                         f"{1e3 * tps:.2f} | {1e6 * tps / max(n, 1):.2f} | {errs} | {ods} |")
+        lines.append('')
+    with open(os.path.join(outdir, 'README.md'), 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+if __name__ == '__main__':
+    sys.exit(main())
