@@ -3,15 +3,40 @@
 Modelled on ``pysph run``; PySPH cannot discover third-party examples, so the cases
 are looked up in :mod:`mpsph.examples` (installed with the package).
 """
-import argparse
 import importlib
+import importlib.util
+import os
 import pkgutil
 import sys
 
 
+def examples_package():
+    """:mod:`mpsph.examples`: installed from the top-level ``examples/`` folder.
+
+    In a source checkout that is on ``sys.path`` ahead of the installed package
+    (``python -m pytest`` from the repository root) ``mpsph/`` has no
+    ``examples`` subpackage; the checkout's ``examples/`` is loaded under the
+    same name then.
+    """
+    try:
+        return importlib.import_module('mpsph.examples')
+    except ModuleNotFoundError:
+        src = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                           'examples')
+        spec = importlib.util.spec_from_file_location(
+            'mpsph.examples', os.path.join(src, '__init__.py'),
+            submodule_search_locations=[src])
+        if spec is None:
+            raise
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules['mpsph.examples'] = mod
+        spec.loader.exec_module(mod)
+        return mod
+
+
 def case_modules():
     """Names of the case modules in :mod:`mpsph.examples`, sorted."""
-    import mpsph.examples as ex
+    ex = examples_package()
     return sorted(m.name for m in pkgutil.iter_modules(ex.__path__)
                   if not m.name.startswith('_'))
 
