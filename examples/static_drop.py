@@ -132,8 +132,11 @@ class StaticDrop(MpsphCase):
                        float(np.linalg.norm(rec['momentum'])) /
                        max(rec['momentum_abs'], 1e-300) for rec in hist)}
         reference = {'laplace_dp': dp_exact, 'capillary_number': 0.0}
+        # spurious currents once the start-up transient has passed (second half)
+        late = [c for rec, c in zip(hist, ca) if rec['t'] >= 0.5 * t_end]
+        metrics['capillary_number_late_max'] = max(late)
         errors = {'laplace_dp': abs(dp - dp_exact) / dp_exact,
-                  'capillary_number': metrics['capillary_number_max']}
+                  'capillary_number': metrics['capillary_number_late_max']}
         self._plot(hist, ca, d, m, c)
         return metrics, reference, errors
 

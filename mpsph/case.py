@@ -102,9 +102,11 @@ class MpsphCase(Application):
 
     def _blow_up(self, solver, why):
         self._save_history()
+        # outputs are written before post_step, so every file on disk predates
+        # the failed check; the newest is the last good one
         files = sorted(f for f in os.listdir(self.output_dir)
                        if f.endswith(('.hdf5', '.npz')))
-        last = files[-2] if len(files) > 1 else (files[-1] if files else 'none')
+        last = files[-1] if files else 'none'
         raise BlowUpError(
             f"mpsph: {self.case_name} blew up at t = {solver.t:.6g} "
             f"(step {solver.count}): {why}. Last good output: "

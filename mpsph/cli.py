@@ -79,7 +79,12 @@ def main(argv=None):
         if rest[0] in ('--list', '-l'):
             list_cases()
             return 0
-        run_case(rest[0], rest[1:])
+        from mpsph.case import BlowUpError
+        try:
+            run_case(rest[0], rest[1:])
+        except BlowUpError as exc:
+            print(exc, file=sys.stderr)
+            return 3
         return 0
     if cmd == 'validate':
         from mpsph.validation import main as vmain

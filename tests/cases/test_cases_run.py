@@ -71,3 +71,23 @@ def test_opencl_matches_openmp_after_50_steps(tmp_path):
                 scale = max(scale, 1e-3)
             diff = np.max(np.abs(a[prop] - b[prop])) / scale
             assert diff <= 1e-8, (name, prop, diff)
+
+
+def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
+    """Density ratio 1000 with equal sound speeds is unstable (the light phase is
+    1000 times softer): the run must stop with a message naming the last good file."""
+    import subprocess
+    import sys
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '10',
+           '--density-ratio', '1000', '--viscosity-ratio', '100', '--c-ratio', '1',
+           '--t-end', '0.2',
+           '-d', str(tmp_path), '-q']
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 3, proc.stderr[-2000:]
+    msg = proc.stderr.strip().splitlines()[-1]
+    assert 'blew up at t =' in msg and 'Last good output' in msg
+    last = msg.split('Last good output: ')[1]
+    assert os.path.exists(last)
+    from pysph.solver.utils import load
+    arrays = load(last)['arrays']
+    assert all(np.all(np.isfinite(pa.u)) for pa in arrays.values())
