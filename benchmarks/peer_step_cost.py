@@ -36,11 +36,13 @@ def main():
     ap.add_argument('--out', default='docs/benchmarks')
     a = ap.parse_args()
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
-    common = ['--max-steps', str(a.steps), '--disable-output'] + (['--openmp'] if a.openmp else [])
+    common = ['--max-steps', str(a.steps)] + (['--openmp'] if a.openmp else [])
+    # mpsph writes only the first and last step anyway (its post-processing needs them)
     runs = {'mpsph': [sys.executable, '-m', 'mpsph.cli', 'run', 'squircle', '--nx', '40']}
     for s in a.schemes:
         runs[f'pysph-{s}'] = [sys.executable, '-m', 'pysph.tools.cli', 'run',
-                              'surface_tension.square_droplet', '--scheme', s]
+                              'surface_tension.square_droplet', '--scheme', s,
+                              '--disable-output']
     times = {k: [] for k in runs}
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(a.repeat):

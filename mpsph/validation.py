@@ -96,7 +96,7 @@ def write_report(table, outdir):
         lines += [f'## {case}', '',
                   '| variant | nx | particles | steps | ms/step | µs/particle-step | '
                   + ' | '.join(keys) + ' | order |',
-                  '|' + '---|' * (6 + len(keys))]
+                  '|' + '---|' * (7 + len(keys))]
         for r in rows:
             res = r['result']
             if 'failed' in res:

@@ -15,12 +15,14 @@ Groups per evaluation (only the ones a scene needs are built):
 1. ``density_normal`` (all fluids and walls as destinations; real=False so that
    periodic ghosts carry valid values): Θ and ρ (summation) and the equation of
    state; the colour gradient and unit normal on the two surface-tension phases.
-2. ``curvature_walls``: curvature on the surface-tension phases; wall pressure
-   and no-slip velocity extrapolated from the fluids. Skipped when σ = 0 and
-   there are no walls.
+2. ``walls``: wall pressure and no-slip velocity extrapolated from the fluids
+   (only when there are walls; wall particles only).
 3. ``forces``: pressure, viscous (harmonic mean; skipped where μ = 0), wall
-   no-slip, CSF, body force; the continuity equation and δ-SPH in the
-   continuity variant.
+   no-slip, curvature and CSF, body force; the continuity equation and δ-SPH in
+   the continuity variant. The curvature shares this neighbour pass (it needs
+   the neighbours' n̂ from group 1 and only the particle's own κ is used by
+   its CSF force, in post_loop): one pass fewer than a separate curvature
+   group (measured: the three passes cost about the same each).
 """
 import math
 
@@ -396,17 +398,11 @@ class ThetaWCSPHScheme(Scheme):
             g1.append(NumberDensitySummation(dest=w, sources=everything))
         groups = [Group(equations=g1, real=False, name='density_normal')]
 
-        # 2. curvature; wall extrapolation
-        g2 = []
-        for name in st_phases:
-            g2.append(CurvatureRenormalized(dest=name, sources=st_phases,
-                                            dim=self.dim))
-            g2.append(InterfaceLength(dest=name, sources=None))
-        for w in walls:
-            g2.append(WallExtrapolationAdami(dest=w, sources=fluids,
-                                             gx=gx, gy=gy, gz=gz))
+        # 2. wall extrapolation (needs the fluids' pressure from group 1)
+        g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)
+              for w in walls]
         if g2:
-            groups.append(Group(equations=g2, real=False, name='curvature_walls'))
+            groups.append(Group(equations=g2, real=False, name='walls'))
 
         # 3. forces (and continuity)
         g3 = []
@@ -424,6 +420,11 @@ class ThetaWCSPHScheme(Scheme):
                 if walls:
                     g3.append(ViscousForceWallNoSlip(dest=name, sources=walls))
             if name in st_phases:
+                # κ_a needs only the neighbours' n̂ (group 1), so it shares the
+                # force pass; the CSF force uses it in post_loop, after it.
+                g3.append(CurvatureRenormalized(dest=name, sources=st_phases,
+                                                dim=self.dim))
+                g3.append(InterfaceLength(dest=name, sources=None))
                 a, b, s = st
                 if self.csf_density_scaling:
                     rho_mean = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
