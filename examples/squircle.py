@@ -6,89 +6,48 @@ S_eq = 2π R_eq. The lecture plots the interface length S(t) = Σ|n_a| m_a/ρ_a;
 we plot it against S_eq and report, at the end, the radius and the length of
 the c = 0.5 contour (PySPH Interpolator + contourpy) and of the SPH sum.
 
-Defaults: L = 0.5, σ = 1, ρ = 1 in both fluids, μ = 0.1 (Oh = μ/√(ρσL) ≈ 0.14,
-so the oscillation is damped by t ≈ 1), c0 = 10 √(σ/(ρ R_eq)). ``--nx`` is
-particles across the side L.
+Defaults: L = 0.5, σ = 1, ρ = 1 and μ = 0.1 in both fluids (Oh = μ/√(ρσL) ≈ 0.14,
+so the oscillation is damped by t ≈ 1), c0 = 10 √(σ/(ρ R_eq)); density and
+viscosity ratios are options (``-h``). ``--nx`` is particles across the side L.
 """
 import math
 import os
 
 import numpy as np
-from pysph.base.nnps import DomainManager
 
-from mpsph.case import MpsphCase
+from mpsph.case import PeriodicDropCase
 from mpsph.postprocess import (contour_length, contour_lines, grid_field,
                                polygon_area_centroid)
 from mpsph.reference import squircle_equilibrium
-from mpsph.schemes import Phase, ThetaWCSPHScheme
-from mpsph.validate import check_positive, check_range
+from mpsph.validate import check_positive
 
 
-class Squircle(MpsphCase):
+class Squircle(PeriodicDropCase):
     case_name = 'squircle'
     title = 'Square drop relaxing to a circle: S(t), final radius (periodic, 2D)'
     runtime = '1 minute'
     nx_default = 20
     nx_help = 'particles across the square side, L/dx'
     nx_range = (6, 1000)
+    t_end_default = 1.0
+    mu_default = 0.1
 
-    def add_case_options(self, group):
+    def add_geometry_options(self, group):
         group.add_argument('--side', type=float, default=0.5, help='Square side L.')
-        group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
-        group.add_argument('--rho', type=float, default=1.0, help='Density of both fluids.')
-        group.add_argument('--mu', type=float, default=0.1, help='Viscosity of both fluids.')
-        group.add_argument('--density-ratio', type=float, default=1.0,
-                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4.')
-        group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
-                           help='c0 / sqrt(σ/(ρ R_eq)).')
-        group.add_argument('--t-end', type=float, default=1.0, dest='t_end',
-                           help='End time.')
 
-    def consume_case_options(self):
-        o = self.options
-        self.side = check_positive('side', o.side)
-        self.sigma = check_positive('sigma', o.sigma)
-        self.rho = check_positive('rho', o.rho)
-        self.mu = check_positive('mu', o.mu)
-        self.ratio = check_range('density_ratio', o.density_ratio, lo=1.0, hi=1e4)
-        self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
-        self.t_end = check_positive('t_end', o.t_end)
+    def consume_geometry(self):
+        self.side = check_positive('side', self.options.side)
         self.L = 2.0 * self.side
         self.dx = self.side / self.nx
         self.R_eq, self.S_eq = squircle_equilibrium(self.side)
-        self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R_eq))
+        self.R_ref = self.R_eq
 
-    def case_parameters(self):
-        return dict(nx=self.nx, side=self.side, sigma=self.sigma, rho=self.rho,
-                    mu=self.mu, density_ratio=self.ratio, c0=self.c0,
-                    t_end=self.t_end, density=self.scheme.density,
-                    kernel=self.scheme.kernel, hdx=self.scheme.hdx)
+    def geometry_parameters(self):
+        return {'side': self.side}
 
-    def create_scheme(self):
-        return ThetaWCSPHScheme([Phase('drop', 1, 1, 1), Phase('matrix', 1, 1, 1)],
-                                dim=2)
-
-    def configure_scheme(self):
-        phases = [Phase('drop', self.rho, self.mu, self.c0),
-                  Phase('matrix', self.rho / self.ratio, self.mu,
-                        self.c0 * math.sqrt(self.ratio))]
-        self.scheme.configure(phases=phases, dx=self.dx,
-                              sigma={('drop', 'matrix'): self.sigma},
-                              tf=self.t_end, pfreq=10 ** 9)
-        self.scheme.configure_solver(output_at_times=[0.0, self.t_end])
-
-    def create_domain(self):
-        return DomainManager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
-                             periodic_in_x=True, periodic_in_y=True)
-
-    def create_particles(self):
-        dx = self.dx
-        x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
-        x, y = x.ravel(), y.ravel()
+    def inside(self, x, y):
         lo, hi = 0.5 * (self.L - self.side), 0.5 * (self.L + self.side)
-        inside = (x > lo) & (x < hi) & (y > lo) & (y < hi)
-        return [self.scheme.make_phase_array('drop', x=x[inside], y=y[inside]),
-                self.scheme.make_phase_array('matrix', x=x[~inside], y=y[~inside])]
+        return (x > lo) & (x < hi) & (y > lo) & (y < hi)
 
     def evaluate(self, run, last):
         p = run['parameters']

@@ -11,18 +11,14 @@ Default parameters (Adami, Hu & Adams 2010 use the same box and σ): R = 0.25,
 ``--density-ratio`` ρ_drop/ρ_matrix (default 1, also 1000) and
 ``--viscosity-ratio`` μ_drop/μ_matrix (default 1). ``--nx`` is R/Δx.
 """
-import math
-
 import numpy as np
-from pysph.base.nnps import DomainManager
 
-from mpsph.case import MpsphCase
+from mpsph.case import PeriodicDropCase
 from mpsph.reference import laplace_pressure_jump
-from mpsph.schemes import Phase, ThetaWCSPHScheme
-from mpsph.validate import check_positive, check_range
+from mpsph.validate import check_positive
 
 
-class StaticDrop(MpsphCase):
+class StaticDrop(PeriodicDropCase):
     case_name = 'static_drop'
     title = 'Static drop: Laplace jump and spurious currents (periodic, 2D)'
     runtime = '1 minute'
@@ -30,76 +26,19 @@ class StaticDrop(MpsphCase):
     nx_help = 'particles per drop radius, R/dx'
     nx_range = (4, 400)
 
-    def add_case_options(self, group):
+    def add_geometry_options(self, group):
         group.add_argument('--radius', type=float, default=0.25, help='Drop radius R.')
-        group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
-        group.add_argument('--rho', type=float, default=1.0, help='Drop density.')
-        group.add_argument('--mu', type=float, default=0.05, help='Drop viscosity.')
-        group.add_argument('--density-ratio', type=float, default=1.0,
-                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4.')
-        group.add_argument('--viscosity-ratio', type=float, default=1.0,
-                           dest='viscosity_ratio', help='μ_drop/μ_matrix, 1e-3..1e4.')
-        group.add_argument('--mach-factor', type=float, default=10.0,
-                           dest='mach_factor',
-                           help='c0 / sqrt(σ/(ρR)), the inverse capillary Mach number.')
-        group.add_argument('--c-ratio', type=float, default=1.0, dest='c_ratio',
-                           help='c0_matrix / c0_drop, 0.1..100; sqrt(density ratio) '
-                                'gives both phases the same stiffness ρ0c²/γ '
-                                '(Colagrossi & Landrini 2003) at a smaller time step.')
-        group.add_argument('--t-end', type=float, default=0.5, dest='t_end',
-                           help='End time (in units of the default problem).')
 
-    def consume_case_options(self):
-        o = self.options
-        self.R = check_positive('radius', o.radius)
-        self.sigma = check_positive('sigma', o.sigma)
-        self.rho = check_positive('rho', o.rho)
-        self.mu = check_positive('mu', o.mu)
-        self.ratio = check_range('density_ratio', o.density_ratio, lo=1.0, hi=1e4)
-        self.mu_ratio = check_range('viscosity_ratio', o.viscosity_ratio, lo=1e-3, hi=1e4)
-        self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
-        self.t_end = check_positive('t_end', o.t_end)
-        self.c_ratio = check_range('c_ratio', o.c_ratio, lo=0.1, hi=100.0)
+    def consume_geometry(self):
+        self.R = self.R_ref = check_positive('radius', self.options.radius)
         self.L = 4.0 * self.R
         self.dx = self.R / self.nx
-        self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R))
 
-    def case_parameters(self):
-        return dict(nx=self.nx, radius=self.R, sigma=self.sigma, rho=self.rho,
-                    mu=self.mu, density_ratio=self.ratio,
-                    viscosity_ratio=self.mu_ratio, c0=self.c0, c_ratio=self.c_ratio,
-                    t_end=self.t_end,
-                    density=self.scheme.density, kernel=self.scheme.kernel,
-                    hdx=self.scheme.hdx)
+    def geometry_parameters(self):
+        return {'radius': self.R}
 
-    def create_scheme(self):
-        # Placeholder phases: replaced in configure_scheme once options are read.
-        return ThetaWCSPHScheme([Phase('drop', 1, 1, 1), Phase('matrix', 1, 1, 1)],
-                                dim=2)
-
-    def configure_scheme(self):
-        rho_m = self.rho / self.ratio
-        phases = [Phase('drop', self.rho, self.mu, self.c0),
-                  Phase('matrix', rho_m, self.mu / self.mu_ratio,
-                        self.c0 * self.c_ratio)]
-        self.scheme.configure(
-            phases=phases, dx=self.dx, sigma={('drop', 'matrix'): self.sigma},
-            tf=self.t_end, pfreq=10 ** 9)
-        self.scheme.configure_solver(output_at_times=[self.t_end])
-
-    def create_domain(self):
-        return DomainManager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
-                             periodic_in_x=True, periodic_in_y=True)
-
-    def create_particles(self):
-        dx = self.dx
-        x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
-        x, y = x.ravel(), y.ravel()
-        r = np.hypot(x - self.L / 2, y - self.L / 2)
-        inside = r < self.R
-        drop = self.scheme.make_phase_array('drop', x=x[inside], y=y[inside])
-        matrix = self.scheme.make_phase_array('matrix', x=x[~inside], y=y[~inside])
-        return [drop, matrix]
+    def inside(self, x, y):
+        return np.hypot(x - self.L / 2, y - self.L / 2) < self.R
 
     def extra_history(self, solver):
         d, m = self._history_arrays()

@@ -1,12 +1,13 @@
 """Base class of mpsph validation cases: options, history, blow-up guard, results.json."""
 import json
+import math
 import os
 import time
 
 import numpy as np
 from pysph.solver.application import Application
 
-from mpsph.validate import ParameterError, check_range
+from mpsph.validate import ParameterError, check_positive, check_range
 
 
 class BlowUpError(RuntimeError):
@@ -166,4 +167,97 @@ class MpsphCase(Application):
         return results
 
 
-__all__ = ['MpsphCase', 'BlowUpError', 'ParameterError', 'backend_name']
+class PeriodicDropCase(MpsphCase):
+    """A drop of one fluid in another, in a periodic square box, with surface tension.
+
+    Shared by the drop cases: the physical options below, the two phases
+    ('drop', 'matrix'), the periodic domain and the lattice. A subclass sets
+    ``self.L`` (box side), ``self.dx`` and ``self.R_ref`` (the length in the
+    capillary velocity sqrt(σ/(ρ R_ref)) that sets c0) in ``consume_geometry``
+    and says which lattice points are in the drop with ``inside(x, y)``.
+    """
+
+    t_end_default = 0.5
+    mu_default = 0.05
+
+    def add_case_options(self, group):
+        self.add_geometry_options(group)
+        group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
+        group.add_argument('--rho', type=float, default=1.0, help='Drop density.')
+        group.add_argument('--mu', type=float, default=self.mu_default, help='Drop viscosity.')
+        group.add_argument('--density-ratio', type=float, default=1.0,
+                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4.')
+        group.add_argument('--viscosity-ratio', type=float, default=1.0,
+                           dest='viscosity_ratio', help='μ_drop/μ_matrix, 1e-3..1e4.')
+        group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
+                           help='c0 / sqrt(σ/(ρ R)), the inverse capillary Mach number.')
+        group.add_argument('--c-ratio', type=float, default=1.0, dest='c_ratio',
+                           help='c0_matrix / c0_drop, 0.1..100; sqrt(density ratio) '
+                                'gives both phases the same stiffness ρ0c²/γ '
+                                '(Colagrossi & Landrini 2003) at a smaller time step.')
+        group.add_argument('--t-end', type=float, default=self.t_end_default, dest='t_end',
+                           help='End time.')
+
+    def add_geometry_options(self, group):
+        pass
+
+    def consume_case_options(self):
+        o = self.options
+        self.sigma = check_positive('sigma', o.sigma)
+        self.rho = check_positive('rho', o.rho)
+        self.mu = check_positive('mu', o.mu)
+        self.ratio = check_range('density_ratio', o.density_ratio, lo=1.0, hi=1e4)
+        self.mu_ratio = check_range('viscosity_ratio', o.viscosity_ratio, lo=1e-3, hi=1e4)
+        self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
+        self.c_ratio = check_range('c_ratio', o.c_ratio, lo=0.1, hi=100.0)
+        self.t_end = check_positive('t_end', o.t_end)
+        self.consume_geometry()
+        self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R_ref))
+
+    def consume_geometry(self):
+        raise NotImplementedError
+
+    def inside(self, x, y):
+        raise NotImplementedError
+
+    def geometry_parameters(self):
+        return {}
+
+    def case_parameters(self):
+        return dict(nx=self.nx, sigma=self.sigma, rho=self.rho, mu=self.mu,
+                    density_ratio=self.ratio, viscosity_ratio=self.mu_ratio,
+                    c0=self.c0, c_ratio=self.c_ratio, t_end=self.t_end,
+                    density=self.scheme.density, kernel=self.scheme.kernel,
+                    hdx=self.scheme.hdx, **self.geometry_parameters())
+
+    def create_scheme(self):
+        # Placeholder phases: replaced in configure_scheme once options are read.
+        from mpsph.schemes import Phase, ThetaWCSPHScheme
+        return ThetaWCSPHScheme([Phase('drop', 1, 1, 1), Phase('matrix', 1, 1, 1)], dim=2)
+
+    def configure_scheme(self):
+        from mpsph.schemes import Phase
+        phases = [Phase('drop', self.rho, self.mu, self.c0),
+                  Phase('matrix', self.rho / self.ratio, self.mu / self.mu_ratio,
+                        self.c0 * self.c_ratio)]
+        self.scheme.configure(phases=phases, dx=self.dx,
+                              sigma={('drop', 'matrix'): self.sigma},
+                              tf=self.t_end, pfreq=10 ** 9)
+        self.scheme.configure_solver(output_at_times=[self.t_end])
+
+    def create_domain(self):
+        from pysph.base.nnps import DomainManager
+        return DomainManager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
+                             periodic_in_x=True, periodic_in_y=True)
+
+    def create_particles(self):
+        dx = self.dx
+        x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
+        x, y = x.ravel(), y.ravel()
+        mask = self.inside(x, y)
+        return [self.scheme.make_phase_array('drop', x=x[mask], y=y[mask]),
+                self.scheme.make_phase_array('matrix', x=x[~mask], y=y[~mask])]
+
+
+__all__ = ['MpsphCase', 'PeriodicDropCase', 'BlowUpError', 'ParameterError',
+           'backend_name']

@@ -27,10 +27,17 @@ QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille':
 SKIP = {('static_drop', 'ratio 1000', 40)}   # ~1 h on one core; not in the default plan
 
 
-def run_one(case, nx, extra, workdir):
+def run_one(case, nx, extra, workdir, reprocess=False):
     out = os.path.join(workdir, f'{case}_nx{nx}' + ('_' + '_'.join(extra).replace('-', '')
                                                      if extra else ''))
-    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx), '-d', out, '-q'] + extra
+    if reprocess and os.path.exists(os.path.join(out, 'history.json')):
+        # post-process the existing run again (after a change of metrics)
+        cmd = [sys.executable, '-c', 'import sys, glob; from mpsph.cli import load_case; '
+               'app = load_case(sys.argv[1])(); '
+               'app.post_process(glob.glob(sys.argv[2] + "/*.info")[0])', case, out]
+    else:
+        cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx), '-d', out,
+               '-q'] + extra
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
@@ -53,6 +60,8 @@ def main(argv=None):
     ap.add_argument('--work', default='validation_runs', help='Where the runs go.')
     ap.add_argument('--quick', action='store_true', help='Two coarse resolutions only.')
     ap.add_argument('--cases', nargs='*', default=sorted(PLAN), choices=sorted(PLAN))
+    ap.add_argument('--reprocess', action='store_true',
+                    help='Post-process runs already in --work again instead of rerunning.')
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     table = []
@@ -65,7 +74,7 @@ def main(argv=None):
             for nx in nxs:
                 if (case, label, nx) in SKIP:
                     continue
-                res, out = run_one(case, nx, extra, args.work)
+                res, out = run_one(case, nx, extra, args.work, args.reprocess)
                 row = {'case': case, 'variant': label, 'nx': nx, 'result': res}
                 if 'failed' not in res:
                     for f in os.listdir(out):
