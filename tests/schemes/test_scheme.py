@@ -1,0 +1,58 @@
+"""The scheme registry and what the scheme assembles for a scene."""
+import math
+
+import pytest
+
+from mpsph.schemes import SCHEMES, Phase, ThetaWCSPHScheme
+from tests.helpers import run_cli
+
+
+def names(groups):
+    return {g.name: sorted({type(e).__name__ for e in g.equations}) for g in groups}
+
+
+def two(mu=0.1):
+    return [Phase('a', 1.0, mu, 10.0), Phase('b', 1.0, mu, 10.0)]
+
+
+def test_registry():
+    assert SCHEMES['theta_wcsph'] is ThetaWCSPHScheme
+
+
+@pytest.mark.parametrize('scheme_cls', list(SCHEMES.values()))
+def test_only_what_the_scene_needs(scheme_cls):
+    full = names(scheme_cls(two(), walls=['w'], dx=0.01, sigma={('a', 'b'): 1.0},
+                            gravity=(0, -1, 0)).get_equations())
+    assert set(full) == {'density_normal', 'walls', 'forces'}
+    assert {'CurvatureRenormalized', 'SurfaceForceCSF', 'ViscousForceHarmonicMean',
+            'ViscousForceWallNoSlip', 'BodyAcceleration'} <= set(full['forces'])
+    bare = names(scheme_cls(two(mu=0.0), dx=0.01).get_equations())
+    assert set(bare) == {'density_normal', 'forces'}           # no walls group
+    assert bare['forces'] == ['PressureForceNumberDensity']     # no σ, μ, g
+    assert 'ColorGradientNumberDensity' not in bare['density_normal']
+    single = scheme_cls([Phase('water', 1000.0, 1e-3, 20.0)], walls=['w'], dx=0.01,
+                        gravity=(0, -9.81, 0))
+    eqs = names(single.get_equations())
+    assert 'ShepardNumberDensity' in eqs['density_normal']       # free surface, no air
+    cont = names(scheme_cls(two(), dx=0.01, density='continuity').get_equations())
+    assert {'ContinuityNumberDensity', 'DensityDiffusionMolteni'} <= set(cont['forces'])
+    assert 'NumberDensitySummation' not in cont['density_normal']
+
+
+def test_time_step_limits():
+    s = ThetaWCSPHScheme([Phase('l', 1000.0, 1.0, 20.0), Phase('g', 1.0, 0.01, 600.0)],
+                         dx=0.01, hdx=1.5, sigma={('l', 'g'): 0.5}, gravity=(0, -9.81, 0),
+                         dt_factor=0.8)
+    h = 0.015
+    lim = s.dt_limits()
+    assert lim['cfl'] == pytest.approx(0.25 * h / 600.0)
+    assert lim['viscous'] == pytest.approx(0.125 * h * h / 0.01)   # ν of the gas
+    assert lim['body_force'] == pytest.approx(0.25 * math.sqrt(h / 9.81))
+    assert lim['capillary'] == pytest.approx(0.25 * math.sqrt(500.5 * h ** 3 / (2 * math.pi * 0.5)))
+    assert s.get_timestep() == pytest.approx(0.8 * min(lim.values()))
+
+
+def test_continuity_variant_runs_the_static_drop(tmp_path):
+    res, _ = run_cli('static_drop', ['--nx', '6', '--max-steps', '20', '--density',
+                                     'continuity'], tmp_path)
+    assert res['parameters']['density'] == 'continuity' and res['steps'] == 20
