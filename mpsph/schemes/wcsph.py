@@ -254,8 +254,6 @@ class ThetaWCSPHScheme(Scheme):
         group.add_argument('--dt-factor', type=float, default=None,
                            dest='dt_factor',
                            help='Factor on the scheme time-step limit, (0, 2].')
-        group.add_argument('--kernel', choices=KERNELS, default=None,
-                           help='SPH kernel (default WendlandQuintic).')
         group.add_argument('--hdx', type=float, default=None,
                            help='h/dx ratio, 1..3 (default 1.5).')
         group.add_argument('--normal-epsilon', type=float, default=None,
@@ -266,6 +264,7 @@ class ThetaWCSPHScheme(Scheme):
                            help="Switch off Brackbill's ρ/<ρ> CSF scaling.")
 
     def consume_user_options(self, options):
+        # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'delta', 'dt_factor', 'kernel', 'hdx',
                   'normal_epsilon', 'csf_density_scaling'):
