@@ -220,8 +220,13 @@ class SurfaceForceCSF(Equation):
     For equal densities this is :math:`\sigma\kappa_a\mathbf{n}_a/\rho_a`.
     The force is not pairwise antisymmetric, so it conserves total momentum
     only as far as :math:`\sum_a V_a \kappa_a \mathbf{n}_a` vanishes (exactly
-    for a closed interface in the continuum; to the discretisation error in
-    SPH; measured in the tests).
+    for a closed interface in the continuum, :math:`\oint\kappa\hat{\mathbf{n}}
+    ds = 0`). Measured (``tests/schemes/test_invariants.py``): on off-centre
+    drops jittered by 0.1Δx the net force is 0.5–1.3 % of
+    :math:`\sum_a |\mathbf{F}_a|` at R/Δx = 10–40; on the periodic static drop,
+    whose particle set is symmetric, total momentum stays at
+    :math:`|\sum m\mathbf{u}|/\sum m|\mathbf{u}| \le 2\cdot10^{-13}` over
+    1000 steps; the pressure and viscous terms alone cancel to 2e-17.
 
     Parameters
     ----------
