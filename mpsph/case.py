@@ -14,12 +14,15 @@ class BlowUpError(RuntimeError):
     """The simulation produced non-finite or runaway values."""
 
 
-def backend_name(options):
-    if getattr(options, 'with_cuda', False):
+def backend_name():
+    """The backend this process runs on, from compyle's configuration."""
+    from compyle.config import get_config
+    cfg = get_config()
+    if cfg.use_cuda:
         return 'cuda'
-    if getattr(options, 'with_opencl', False):
+    if cfg.use_opencl:
         return 'opencl'
-    return 'cython-openmp' if getattr(options, 'with_openmp', False) else 'cython'
+    return 'cython-openmp' if cfg.use_openmp else 'cython'
 
 
 class MpsphCase(Application):
@@ -133,7 +136,7 @@ class MpsphCase(Application):
         info = {'history': self.history, 'steps': int(self.solver.count),
                 'wall_time_s': getattr(self, 'wall_time', None),
                 'dt': float(self.solver.dt),
-                'backend': backend_name(self.options),
+                'backend': backend_name(),
                 'particles': {pa.name: int(np.sum(pa.tag == 0))
                               for pa in self.particles},
                 'parameters': self.case_parameters()}

@@ -28,10 +28,10 @@ def run_small(name, tmp_path, extra=(), steps=5):
 
 
 @pytest.mark.parametrize('name', sorted(SMALL))
-def test_case_runs_on_cython(name, tmp_path):
-    res, out = run_small(name, tmp_path)
+def test_case_runs_on_openmp(name, tmp_path):
+    res, out = run_small(name, tmp_path, ['--openmp'])
     assert KEYS <= set(res)
-    assert res['case'] == name and res['steps'] == 5 and res['backend'] == 'cython'
+    assert res['case'] == name and res['steps'] == 5 and res['backend'] == 'cython-openmp'
     assert all(np.isfinite(v) for v in res['errors'].values())
     assert any(f.endswith('.png') for f in os.listdir(out))
 
