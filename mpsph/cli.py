@@ -1,4 +1,5 @@
-"""``mpsph`` command line: ``mpsph run [--list | NAME [PySPH options]]``, ``mpsph validate``.
+"""``mpsph`` command line: ``mpsph run [--list | NAME [PySPH options]]``, ``mpsph validate``,
+``mpsph bench``.
 
 Modelled on ``pysph run``; PySPH cannot discover third-party examples, so the cases
 are looked up in :mod:`mpsph.examples` (installed with the package).
@@ -68,7 +69,7 @@ def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ('-h', '--help'):
         print(__doc__)
-        print('commands: run, validate')
+        print('commands: run, validate, bench')
         return 0
     cmd, rest = argv[0], argv[1:]
     if cmd == 'run':
@@ -89,7 +90,10 @@ def main(argv=None):
     if cmd == 'validate':
         from mpsph.validation import main as vmain
         return vmain(rest)
-    raise SystemExit(f"mpsph: unknown command {cmd!r} (use 'run' or 'validate')")
+    if cmd == 'bench':
+        from mpsph.bench import main as bmain
+        return bmain(rest)
+    raise SystemExit(f"mpsph: unknown command {cmd!r} (use 'run', 'validate' or 'bench')")
 
 
 if __name__ == '__main__':

@@ -17,3 +17,23 @@ def test_peer_step_cost_runs(tmp_path):
         res = json.load(f)['results']
     assert set(res) == {'mpsph', 'pysph-adami'}
     assert all(r['ms_per_step'] > 0 for r in res.values())
+
+
+def test_mpsph_bench_writes_table_and_chart(tmp_path):
+    proc = subprocess.run([sys.executable, '-m', 'mpsph.cli', 'bench', 'static_drop',
+                           '--nx', '6', '--variant', 'summation=--t-end 0.02',
+                           '--variant', 'continuity=--density continuity --t-end 0.02',
+                           '--error', 'laplace_dp', '--out', str(tmp_path / 'o'),
+                           '--work', str(tmp_path / 'w')], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    with open(tmp_path / 'o' / 'bench.json') as f:
+        rows = json.load(f)
+    assert [r['variant'] for r in rows] == ['summation', 'continuity']
+    assert all(r['error'] >= 0 and r['wall_time_s'] > 0 for r in rows)
+    assert (tmp_path / 'o' / 'pareto.png').exists()
+
+
+def test_pareto_front():
+    from mpsph.bench import pareto
+    pts = [(1.0, 0.5), (2.0, 0.1), (3.0, 0.2), (0.5, 0.9)]
+    assert pareto(pts) == [0, 1, 3]
