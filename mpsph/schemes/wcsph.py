@@ -205,11 +205,15 @@ class ThetaWCSPHScheme(Scheme):
         if active:
             (a, b), s = next(iter(active.items()))
             self.interface = (a, b, s)
-        if self.free_surface is None:
-            self.free_surface = len(self.phases) == 1
-        if self.free_surface and len(self.phases) > 1:
+        # free_surface=None means: on for a single phase (resolved anew on
+        # every configure, so a reconfigured scheme does not keep a stale value)
+        self.shepard = (len(self.phases) == 1 if self.free_surface is None
+                        else bool(self.free_surface))
+        if self.shepard and len(self.phases) > 1:
             raise ParameterError(
                 "mpsph: free_surface=True needs a single phase (no air phase)")
+        self.fluids = names
+        self.solids = list(self.walls)
 
     def phase(self, name):
         for p in self.phases:
@@ -320,7 +324,7 @@ class ThetaWCSPHScheme(Scheme):
             props = list(FLUID_PROPS)
             if self.interface is not None and name in self.interface[:2]:
                 props += INTERFACE_PROPS
-            if self.free_surface:
+            if self.shepard:
                 props.append('shep')
             return props
         return list(WALL_PROPS)
@@ -380,7 +384,7 @@ class ThetaWCSPHScheme(Scheme):
         for ph in self.phases:
             name = ph.name
             if self.density == 'summation':
-                if self.free_surface:
+                if self.shepard:
                     g1.append(ShepardNumberDensity(dest=name, sources=everything))
                 else:
                     g1.append(NumberDensitySummation(dest=name, sources=everything))

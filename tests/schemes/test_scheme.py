@@ -56,3 +56,11 @@ def test_continuity_variant_runs_the_static_drop(tmp_path):
     res, _ = run_cli('static_drop', ['--nx', '6', '--max-steps', '20', '--density',
                                      'continuity'], tmp_path)
     assert res['parameters']['density'] == 'continuity' and res['steps'] == 20
+
+
+def test_reconfigure_updates_derived_values():
+    s = ThetaWCSPHScheme(two(), dx=0.01)
+    assert s.fluids == ['a', 'b'] and not s.shepard
+    s.configure(phases=[Phase('water', 1000.0, 1e-3, 20.0)], walls=['tank'])
+    assert s.fluids == ['water'] and s.solids == ['tank'] and s.shepard
+    assert s.dt_limits()['cfl'] == pytest.approx(0.25 * 0.015 / 20.0)
