@@ -4,7 +4,9 @@ import os
 import subprocess
 import sys
 
-from tests.conftest import ROOT
+import pytest
+
+from tests.conftest import ROOT, opencl_available
 
 
 def test_peer_step_cost_runs(tmp_path):
@@ -37,3 +39,17 @@ def test_pareto_front():
     from mpsph.bench import pareto
     pts = [(1.0, 0.5), (2.0, 0.1), (3.0, 0.2), (0.5, 0.9)]
     assert pareto(pts) == [0, 1, 3]
+
+
+@pytest.mark.opencl
+@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+def test_gpu_backends_script_runs_and_agrees(tmp_path):
+    script = os.path.join(ROOT, 'benchmarks', 'gpu_backends.py')
+    out = tmp_path / 'gpu.json'
+    proc = subprocess.run([sys.executable, script, '--cases', 'static_drop', '--nx', '6',
+                           '--steps', '5', '--backends', 'openmp1', 'opencl', '--out',
+                           str(out)], capture_output=True, text=True, cwd=str(tmp_path))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = json.load(open(out))['rows']
+    assert [r['backend'] for r in rows] == ['openmp1', 'opencl']
+    assert rows[1]['max_rel_diff_vs_first'] < 1e-8
