@@ -37,12 +37,30 @@ def rings(r_max, dx, jitter=0.0, rng=None, centre=(0.0, 0.0)):
     return x, y
 
 
-def fluid_array(name, x, y, dx, hdx=1.5, rho=1.0, color=None):
-    pa = get_particle_array(name=name, x=x, y=y, m=rho * dx * dx, h=hdx * dx, rho=rho)
+def shells(r_max, dx, centre=(0.0, 0.0, 0.0)):
+    """Particles on concentric spherical shells r_k = (k + 1/2) dx, Fibonacci points
+    at spacing ~dx on each: the 3D analogue of :func:`rings`."""
+    pts = []
+    golden = np.pi * (3.0 - np.sqrt(5.0))
+    for k in range(int(r_max / dx)):
+        r = (k + 0.5) * dx
+        n = max(1, int(round(4 * np.pi * r * r / (dx * dx))))
+        i = np.arange(n) + 0.5
+        z = 1 - 2 * i / n
+        rho = np.sqrt(1 - z * z)
+        th = golden * i + k
+        pts.append(np.c_[r * rho * np.cos(th), r * rho * np.sin(th), r * z])
+    p = np.concatenate(pts) + np.asarray(centre)
+    return p[:, 0], p[:, 1], p[:, 2]
+
+
+def fluid_array(name, x, y, dx, hdx=1.5, rho=1.0, color=None, z=None, dim=2):
+    pa = get_particle_array(name=name, x=x, y=y, z=0 * x if z is None else z,
+                            m=rho * dx ** dim, h=hdx * dx, rho=rho)
     for p in FLUID_PROPS + INTERFACE_PROPS:
         pa.add_property(p)
     pa.add_constant('S', 0.0)
-    pa.theta[:] = 1.0 / dx ** 2
+    pa.theta[:] = 1.0 / dx ** dim
     if color is not None:
         pa.color[:] = color
     return pa

@@ -7,20 +7,20 @@ from pysph.sph.equation import Group
 from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
                                        UnitNormalThreshold)
-from tests.helpers import evaluate, fluid_array, lattice, rings
+from tests.helpers import evaluate, fluid_array, lattice, rings, shells
 
 KERNEL = WendlandQuintic(dim=2)
 HDX = 1.5
 EPS = 0.02
 
 
-def interface_groups(names):
+def interface_groups(names, dim=2):
     g1 = []
     for n in names:
         g1 += [NumberDensitySummation(dest=n, sources=names),
-               ColorGradientNumberDensity(dest=n, sources=names, dim=2),
+               ColorGradientNumberDensity(dest=n, sources=names, dim=dim),
                UnitNormalThreshold(dest=n, sources=None, epsilon=EPS)]
-    g2 = [CurvatureRenormalized(dest=n, sources=names, dim=2) for n in names]
+    g2 = [CurvatureRenormalized(dest=n, sources=names, dim=dim) for n in names]
     return [Group(equations=g1, real=False), Group(equations=g2, real=False)]
 
 
@@ -97,3 +97,21 @@ def test_curvature_of_circle(R_over_dx, jitter, rng):
     # the interface delta integrates to the circumference
     S = sum(np.sum(pa.nmag * pa.m / pa.rho) for pa in (drop, matrix))
     assert abs(S / (2 * np.pi * R) - 1.0) < 0.025 + jitter, S / (2 * np.pi * R)
+
+
+@pytest.mark.parametrize('R_over_dx', [5, 10])
+def test_curvature_of_sphere_3d(R_over_dx):
+    """3D: κ = 2/R for a sphere; the tangential renormalisation uses d − 1 = 2."""
+    R = 0.25
+    dx = R / R_over_dx
+    x, y, z = shells(R + 8 * dx, dx)
+    inside = np.sqrt(x * x + y * y + z * z) < R
+    d = fluid_array('drop', x[inside], y[inside], dx, color=1.0, z=z[inside], dim=3)
+    m = fluid_array('matrix', x[~inside], y[~inside], dx, color=0.0, z=z[~inside], dim=3)
+    evaluate([d, m], interface_groups(['drop', 'matrix'], dim=3),
+             WendlandQuintic(dim=3), dim=3)
+    kappa = np.concatenate([d.kappa[d.nflag > 0], m.kappa[m.nflag > 0]])
+    nmag = np.concatenate([d.nmag[d.nflag > 0], m.nmag[m.nflag > 0]])
+    kbar = np.sum(kappa * nmag) / np.sum(nmag)
+    # measured κR/2 − 1 = 3.0e-3, 8e-4 (and 3e-4 at R/dx = 15)
+    assert abs(kbar * R / 2.0 - 1.0) < {5: 0.01, 10: 0.003}[R_over_dx], kbar * R / 2
