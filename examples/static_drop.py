@@ -40,6 +40,33 @@ class StaticDrop(PeriodicDropCase):
     def inside(self, x, y):
         return np.hypot(x - self.L / 2, y - self.L / 2) < self.R
 
+    def add_case_options(self, group):
+        super().add_case_options(group)
+        group.add_argument('--preset-laplace', action='store_true', dest='preset_laplace',
+                           default=False,
+                           help='Start the drop at the Laplace pressure σ/R (through its '
+                                'particle masses) instead of at rest pressure.')
+
+    def create_particles(self):
+        arrays = super().create_particles()
+        if not self.options.preset_laplace:
+            return arrays
+        # Tait inverse: the drop density whose pressure exceeds the matrix's by σ/R,
+        # with the lattice's Θ·dx² (the kernel sum, not exactly 1) in both phases
+        ph = self.scheme.phase('drop')
+        dp = laplace_pressure_jump(self.sigma, self.R, 2)
+        kernel, h = self.scheme.get_kernel(), self.scheme.h
+        i, j = np.mgrid[-6:7, -6:7]
+        theta = sum(kernel.kernel([0.0, 0.0, 0.0], float(np.hypot(a, b)) * self.dx, h)
+                    for a, b in zip(i.ravel(), j.ravel())) * self.dx ** 2
+        pm = self.scheme.phase('matrix')
+        p_matrix = pm.rho0 * pm.c0 ** 2 / pm.gamma * (theta ** pm.gamma - 1.0)
+        B = ph.rho0 * ph.c0 ** 2 / ph.gamma
+        rho_in = ph.rho0 / theta * ((p_matrix + dp) / B + 1.0) ** (1.0 / ph.gamma)
+        drop = arrays[0]
+        return [self.scheme.make_phase_array('drop', x=drop.x, y=drop.y, rho=rho_in),
+                arrays[1]]
+
     def extra_history(self, solver):
         d, m = self._history_arrays()
         for pa in (d, m):

@@ -279,18 +279,21 @@ class ThetaWCSPHScheme(Scheme):
 
     # ------------------------------------------------------------------
     # particles
-    def make_phase_array(self, name, color=None, **coords):
+    def make_phase_array(self, name, color=None, rho=None, **coords):
         """Particle array for phase ``name`` on a lattice of spacing ``dx``.
 
-        Every property gets its value before the array is created: with a GPU
-        backend PySPH copies the array to the device at creation.
+        ``rho`` (default the phase's ρ0) sets the initial density and, through
+        m = ρ Δx^d, the density the Θ summation gives: use it to start from a
+        known pressure field. Every property gets its value before the array is
+        created: with a GPU backend PySPH copies the array to the device then.
         """
         ph = self.phase(name)
         n = len(coords['x'])
         if color is None:
             color = (1.0 if self.interface is not None
                      and name == self.interface[0] else 0.0)
-        values = dict(m=ph.rho0 * self.dx ** self.dim, h=self.h, rho=ph.rho0,
+        rho = ph.rho0 if rho is None else rho
+        values = dict(m=rho * self.dx ** self.dim, h=self.h, rho=rho,
                       mu=ph.mu, theta=1.0 / self.dx ** self.dim, color=color)
         return self._make_array(name, n, values, coords)
 

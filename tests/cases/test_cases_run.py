@@ -91,3 +91,13 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     from pysph.solver.utils import load
     arrays = load(last)['arrays']
     assert all(np.all(np.isfinite(pa.u)) for pa in arrays.values())
+
+
+def test_static_drop_preset_laplace_starts_at_the_jump(tmp_path):
+    from pysph.solver.utils import load
+    from mpsph.examples.static_drop import laplace_jump_from_particles
+    run_cli('static_drop', ['--nx', '10', '--max-steps', '1', '--preset-laplace'], tmp_path)
+    files = sorted(f for f in os.listdir(tmp_path) if f.endswith('.hdf5'))
+    arrays = load(str(tmp_path / files[-1]))['arrays']      # after one step
+    dp = laplace_jump_from_particles(arrays['drop'], arrays['matrix'], 0.5, 0.25)
+    assert abs(dp / 4.0 - 1.0) < 0.02, dp
