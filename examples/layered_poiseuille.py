@@ -16,15 +16,13 @@ import math
 import os
 
 import numpy as np
-from pysph.base.nnps import DomainManager
-
-from mpsph.case import MpsphCase
+from mpsph.case import PeriodicChannelCase
 from mpsph.reference import layered_poiseuille_velocity
 from mpsph.schemes import Phase, ThetaWCSPHScheme
 from mpsph.validate import check_positive, check_range
 
 
-class LayeredPoiseuille(MpsphCase):
+class LayeredPoiseuille(PeriodicChannelCase):
     case_name = 'layered_poiseuille'
     title = 'Two-layer channel flow, mu1/mu2 = 10: profile vs exact (walls, 2D)'
     runtime = '30 seconds'
@@ -101,19 +99,9 @@ class LayeredPoiseuille(MpsphCase):
                               tf=self.t_end, pfreq=10 ** 9, **kw)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
-    def create_domain(self):
-        return DomainManager(xmin=0, xmax=self.width, periodic_in_x=True)
-
     def create_particles(self):
-        dx = self.dx
-        nlayers = int(math.ceil(3 * self.scheme.hdx)) + 1
-        x, y = np.mgrid[dx / 2:self.width:dx, dx / 2:self.H:dx]
-        x, y = x.ravel(), y.ravel()
+        x, y, xw, yw = self.channel_lattice()
         low = y < self.a
-        xw, yw = np.mgrid[dx / 2:self.width:dx, -(nlayers - 0.5) * dx:0:dx]
-        xw, yw = xw.ravel(), yw.ravel()
-        xw = np.concatenate([xw, xw])
-        yw = np.concatenate([yw, self.H - yw])
         return [self.scheme.make_phase_array('lower', x=x[low], y=y[low]),
                 self.scheme.make_phase_array('upper', x=x[~low], y=y[~low]),
                 self.scheme.make_wall_array('wall', x=xw, y=yw)]

@@ -51,18 +51,12 @@ class StaticDrop(PeriodicDropCase):
         arrays = super().create_particles()
         if not self.options.preset_laplace:
             return arrays
-        # Tait inverse: the drop density whose pressure exceeds the matrix's by σ/R,
-        # with the lattice's Θ·dx² (the kernel sum, not exactly 1) in both phases
-        ph = self.scheme.phase('drop')
+        # the drop's pressure exceeds the matrix's rest pressure by σ/R
         dp = laplace_pressure_jump(self.sigma, self.R, 2)
-        kernel, h = self.scheme.get_kernel(), self.scheme.h
-        i, j = np.mgrid[-6:7, -6:7]
-        theta = sum(kernel.kernel([0.0, 0.0, 0.0], float(np.hypot(a, b)) * self.dx, h)
-                    for a, b in zip(i.ravel(), j.ravel())) * self.dx ** 2
+        theta = self.scheme.lattice_theta()
         pm = self.scheme.phase('matrix')
         p_matrix = pm.rho0 * pm.c0 ** 2 / pm.gamma * (theta ** pm.gamma - 1.0)
-        B = ph.rho0 * ph.c0 ** 2 / ph.gamma
-        rho_in = ph.rho0 / theta * ((p_matrix + dp) / B + 1.0) ** (1.0 / ph.gamma)
+        rho_in = self.scheme.density_for_pressure('drop', p_matrix + dp)
         drop = arrays[0]
         return [self.scheme.make_phase_array('drop', x=drop.x, y=drop.y, rho=rho_in),
                 arrays[1]]

@@ -266,5 +266,28 @@ class PeriodicDropCase(MpsphCase):
                 self.scheme.make_phase_array('matrix', x=x[~mask], y=y[~mask])]
 
 
-__all__ = ['MpsphCase', 'PeriodicDropCase', 'BlowUpError', 'ParameterError',
+class PeriodicChannelCase(MpsphCase):
+    """A channel 0 ≤ y ≤ H between dummy walls, periodic in x over ``self.width``.
+
+    Shared by the channel cases; a subclass sets ``self.H``, ``self.dx`` and
+    ``self.width`` and builds its phases from :meth:`channel_lattice`.
+    """
+
+    def create_domain(self):
+        from pysph.base.nnps import DomainManager
+        return DomainManager(xmin=0, xmax=self.width, periodic_in_x=True)
+
+    def channel_lattice(self):
+        """Fluid lattice (x, y) and wall lattice (xw, yw): enough wall layers for
+        the kernel support below y = 0 and above y = H."""
+        dx = self.dx
+        layers = int(math.ceil(3 * self.scheme.hdx)) + 1
+        x, y = np.mgrid[dx / 2:self.width:dx, dx / 2:self.H:dx]
+        xw, yw = np.mgrid[dx / 2:self.width:dx, -(layers - 0.5) * dx:0:dx]
+        xw, yw = xw.ravel(), yw.ravel()
+        return (x.ravel(), y.ravel(), np.concatenate([xw, xw]),
+                np.concatenate([yw, self.H - yw]))
+
+
+__all__ = ['MpsphCase', 'PeriodicDropCase', 'PeriodicChannelCase', 'BlowUpError', 'ParameterError',
            'backend_name']

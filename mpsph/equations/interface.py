@@ -12,6 +12,8 @@ References
 .. [Pozorski2023] the lecture in ``shared/lecture``: "SPH representation of surface
    tension" and "Interfacial area density; squircle".
 """
+from math import sqrt
+
 import numpy
 from compyle.api import declare
 from pysph.base.reduce_array import (dummy_reduce_array, mpi_reduce_array,

@@ -8,6 +8,8 @@ References
    and mesoscopic flows", J. Comput. Phys. 213 (2006) 844.
 .. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, "A generalized wall boundary
    condition for smoothed particle hydrodynamics", J. Comput. Phys. 231 (2012) 7057.
+.. [Adami2013] S. Adami, X. Y. Hu, N. A. Adams, "A transport-velocity formulation for
+   smoothed particle hydrodynamics", J. Comput. Phys. 241 (2013) 292.
 """
 from pysph.sph.equation import Equation
 
@@ -41,6 +43,47 @@ class PressureForceNumberDensity(Equation):
         tha = d_rho[d_idx] / d_m[d_idx]
         thb = s_rho[s_idx] / s_m[s_idx]
         fac = -(d_p[d_idx] / (tha * tha) + s_p[s_idx] / (thb * thb)) / d_m[d_idx]
+        d_au[d_idx] += fac * DWIJ[0]
+        d_av[d_idx] += fac * DWIJ[1]
+        d_aw[d_idx] += fac * DWIJ[2]
+
+
+class PressureForceDensityWeighted(Equation):
+    r"""**Pressure term with the density-weighted inter-particle pressure**
+
+    Eq. (8) in [Adami2013]_ (PySPH's ``wc.transport_velocity.
+    MomentumEquationPressureGradient`` without its transport-velocity terms),
+    with the particle volumes of the number density, :math:`V = 1/\Theta`:
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= -\frac{1}{m_a}\sum_b
+        \left(\frac{1}{\Theta_a^2} + \frac{1}{\Theta_b^2}\right)
+        \tilde p_{ab}\nabla_a W_{ab}, \qquad
+        \tilde p_{ab} = \frac{\rho_b p_a + \rho_a p_b}{\rho_a + \rho_b}.
+
+    Identical to :class:`PressureForceNumberDensity` between particles of
+    equal density (and equal Θ). Across a density jump a light particle sees
+    mostly its own pressure: the heavy side's hydrostatic pressure gradient,
+    which the Θ form smooths onto light particles (acceleration ∝ ρ_heavy/ρ_light),
+    no longer reaches them. Still pairwise antisymmetric.
+
+    Properties: as :class:`PressureForceNumberDensity`. Zeroes the accelerations.
+    """
+
+    def initialize(self, d_idx, d_au, d_av, d_aw):
+        d_au[d_idx] = 0.0
+        d_av[d_idx] = 0.0
+        d_aw[d_idx] = 0.0
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_p, d_rho, d_m, s_idx, s_p,
+             s_rho, s_m, DWIJ):
+        rhoa = d_rho[d_idx]
+        rhob = s_rho[s_idx]
+        pab = (rhob * d_p[d_idx] + rhoa * s_p[s_idx]) / (rhoa + rhob)
+        tha = rhoa / d_m[d_idx]
+        thb = rhob / s_m[s_idx]
+        fac = -pab * (1.0 / (tha * tha) + 1.0 / (thb * thb)) / d_m[d_idx]
         d_au[d_idx] += fac * DWIJ[0]
         d_av[d_idx] += fac * DWIJ[1]
         d_aw[d_idx] += fac * DWIJ[2]

@@ -38,8 +38,8 @@ from mpsph.equations.interface import (
     ColorGradientNumberDensity, CurvatureRenormalized, InterfaceLength,
     SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import (
-    BodyAcceleration, PressureForceNumberDensity, ViscousForceHarmonicMean,
-    ViscousForceWallNoSlip)
+    BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
+    ViscousForceHarmonicMean, ViscousForceWallNoSlip)
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
@@ -47,6 +47,7 @@ from mpsph.validate import (ParameterError, check_choice, check_non_negative,
 
 KERNELS = ('WendlandQuintic', 'QuinticSpline', 'CubicSpline', 'Gaussian')
 DENSITY_FORMS = ('summation', 'continuity', 'mass')
+PRESSURE_FORMS = ('theta', 'density_weighted')
 
 FLUID_PROPS = [
     'theta', 'p', 'mu', 'color', 'arho', 'rhon', 'x0', 'y0', 'z0', 'u0', 'v0',
@@ -132,6 +133,10 @@ class ThetaWCSPHScheme(Scheme):
     free_surface : bool
         Single phase only: Shepard-corrected Θ for a free surface (default:
         on for one phase).
+    pressure : str
+        'theta' (the lecture's (p_a/Θ_a² + p_b/Θ_b²), default) or
+        'density_weighted' (Adami et al. 2013's ρ-weighted inter-particle
+        pressure, for stratified layers at large density ratio).
     """
 
     name = 'theta_wcsph'
@@ -140,7 +145,7 @@ class ThetaWCSPHScheme(Scheme):
                  gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
-                 free_surface=None, tf=1.0, pfreq=None):
+                 free_surface=None, pressure='theta', tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.dx = dx
@@ -155,6 +160,7 @@ class ThetaWCSPHScheme(Scheme):
         self.normal_epsilon = normal_epsilon
         self.csf_density_scaling = csf_density_scaling
         self.free_surface = free_surface
+        self.pressure = pressure
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -171,6 +177,7 @@ class ThetaWCSPHScheme(Scheme):
                 f"mpsph: phase and wall names must be unique (got {names + self.walls})")
         check_choice('dim', self.dim, (2, 3))
         check_choice('density', self.density, DENSITY_FORMS)
+        check_choice('pressure', self.pressure, PRESSURE_FORMS)
         check_choice('kernel', self.kernel, KERNELS)
         check_range('hdx', self.hdx, lo=1.0, hi=3.0)
         check_range('delta', self.delta, lo=0.0, hi=1.0)
@@ -253,6 +260,10 @@ class ThetaWCSPHScheme(Scheme):
             '--density', choices=DENSITY_FORMS, default=None,
             help="Density: 'summation' (Θ, default), 'continuity' (+δ-SPH) "
                  "or 'mass' (plain Σ m W, for comparison).")
+        group.add_argument(
+            '--pressure-form', choices=PRESSURE_FORMS, default=None, dest='pressure',
+            help="Pressure term: 'theta' (lecture, default) or 'density_weighted' "
+                 "(Adami et al. 2013).")
         group.add_argument('--delta', type=float, default=None,
                            help='δ-SPH coefficient (continuity only), 0..1.')
         group.add_argument('--dt-factor', type=float, default=None,
@@ -270,7 +281,7 @@ class ThetaWCSPHScheme(Scheme):
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
-        for k in ('density', 'delta', 'dt_factor', 'kernel', 'hdx',
+        for k in ('density', 'pressure', 'delta', 'dt_factor', 'kernel', 'hdx',
                   'normal_epsilon', 'csf_density_scaling'):
             v = getattr(options, k, None)
             if v is not None:
@@ -296,6 +307,26 @@ class ThetaWCSPHScheme(Scheme):
         values = dict(m=rho * self.dx ** self.dim, h=self.h, rho=rho,
                       mu=ph.mu, theta=1.0 / self.dx ** self.dim, color=color)
         return self._make_array(name, n, values, coords)
+
+    def lattice_theta(self):
+        """Θ Δx^d on the initial lattice: the kernel's lattice sum (1 + its sampling error)."""
+        kernel, h = self.get_kernel(), self.h
+        r = int(math.ceil(3 * self.hdx)) + 1
+        ax = np.arange(-r, r + 1)
+        grids = np.meshgrid(*([ax] * self.dim), indexing='ij')
+        dist = np.sqrt(sum(g.astype(float) ** 2 for g in grids)).ravel() * self.dx
+        return float(sum(kernel.kernel([0.0, 0.0, 0.0], float(d), h) for d in dist)
+                     * self.dx ** self.dim)
+
+    def density_for_pressure(self, name, p):
+        """Initial density ρ (for ``make_phase_array(rho=...)``) at which phase ``name``
+        has pressure ``p`` once Θ is summed on the lattice (inverse Tait EOS)."""
+        ph = self.phase(name)
+        B = ph.rho0 * ph.c0 ** 2 / ph.gamma
+        base = (np.asarray(p, dtype=float) - self.p_b) / B + 1.0
+        if np.any(base <= 0):
+            raise ParameterError(f"mpsph: pressure below the EOS limit for phase {name!r}")
+        return ph.rho0 / self.lattice_theta() * base ** (1.0 / ph.gamma)
 
     def make_wall_array(self, name, **coords):
         """Dummy-wall particle array ``name`` (pass u, v, w for a moving wall)."""
@@ -420,7 +451,9 @@ class ThetaWCSPHScheme(Scheme):
                 if self.delta > 0:
                     g3.append(DensityDiffusionMolteni(
                         dest=name, sources=[name], delta=self.delta, c0=ph.c0))
-            g3.append(PressureForceNumberDensity(dest=name, sources=everything))
+            pressure_cls = (PressureForceNumberDensity if self.pressure == 'theta'
+                            else PressureForceDensityWeighted)
+            g3.append(pressure_cls(dest=name, sources=everything))
             if ph.mu > 0:
                 g3.append(ViscousForceHarmonicMean(dest=name, sources=viscous))
                 if walls:

@@ -9,7 +9,7 @@ from tests.conftest import opencl_available
 from tests.helpers import run_cli
 
 SMALL = {'static_drop': ['--nx', '6'], 'squircle': ['--nx', '8'],
-         'layered_poiseuille': ['--nx', '8']}
+         'layered_poiseuille': ['--nx', '8'], 'hydrostatic_tank': ['--nx', '8']}
 KEYS = {'case', 'parameters', 'particles', 'steps', 'wall_time_s', 'backend',
         'metrics', 'reference', 'errors'}
 

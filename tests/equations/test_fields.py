@@ -162,3 +162,16 @@ def test_wall_pressure_extrapolation_is_exact_for_hydrostatics():
     exact = rho * (-g) * (1.0 - w.y[m])
     assert np.max(np.abs(w.p[m] - exact)) / np.max(exact) < 1e-10
     assert np.allclose(w.ug[m], 1.4) and np.allclose(w.vg[m], 0.0)
+
+
+def test_density_weighted_pressure_equals_theta_form_at_equal_density():
+    from mpsph.equations.momentum import PressureForceDensityWeighted
+    out = []
+    for cls in (PressureForceNumberDensity, PressureForceDensityWeighted):
+        pa, dx = periodic_fluid(rho=2.0)
+        evaluate([pa], [density_group()], WQ, domain=periodic(1.0))
+        pa.p[:] = 10.0 + np.sin(2 * np.pi * pa.x)
+        evaluate([pa], [Group(equations=[cls(dest='f', sources=['f'])])], WQ,
+                 domain=periodic(1.0))
+        out.append(pa.au.copy())
+    assert np.allclose(out[0], out[1], rtol=1e-12, atol=1e-12)

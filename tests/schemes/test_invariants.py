@@ -10,13 +10,14 @@ from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.eos import TaitEOSPhase
 from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
                                        SurfaceForceCSF, UnitNormalThreshold)
-from mpsph.equations.momentum import PressureForceNumberDensity, ViscousForceHarmonicMean
+from mpsph.equations.momentum import (PressureForceDensityWeighted, PressureForceNumberDensity,
+                                      ViscousForceHarmonicMean)
 from tests.helpers import evaluate, fluid_array, lattice, rings, run_cli
 
 KERNEL = WendlandQuintic(dim=2)
 
 
-def forces(names, rho0s, with_csf):
+def forces(names, rho0s, with_csf, pressure=PressureForceNumberDensity):
     g1, g2, g3 = [], [], []
     for n, rho0 in zip(names, rho0s):
         g1 += [NumberDensitySummation(dest=n, sources=names),
@@ -25,7 +26,7 @@ def forces(names, rho0s, with_csf):
             g1 += [ColorGradientNumberDensity(dest=n, sources=names, dim=2),
                    UnitNormalThreshold(dest=n, sources=None)]
             g2 += [CurvatureRenormalized(dest=n, sources=names, dim=2)]
-        g3 += [PressureForceNumberDensity(dest=n, sources=names),
+        g3 += [pressure(dest=n, sources=names),
                ViscousForceHarmonicMean(dest=n, sources=names)]
         if with_csf:
             g3 += [SurfaceForceCSF(dest=n, sources=None, sigma=1.0,
@@ -58,10 +59,12 @@ def two_phase_set(rng, dx=0.05, n=20, jitter=0.3, ratio=1000.0):
     return a, b, ratio
 
 
-def test_pressure_and_viscous_terms_are_pairwise_antisymmetric(rng):
+@pytest.mark.parametrize('pressure', [PressureForceNumberDensity, PressureForceDensityWeighted])
+def test_pressure_and_viscous_terms_are_pairwise_antisymmetric(rng, pressure):
     """Disordered particles, density ratio 1000, random velocities: Σ m a = 0 to round-off."""
     a, b, ratio = two_phase_set(rng)
-    evaluate([a, b], forces(['heavy', 'light'], [ratio, 1.0], with_csf=False), KERNEL)
+    evaluate([a, b], forces(['heavy', 'light'], [ratio, 1.0], with_csf=False,
+                            pressure=pressure), KERNEL)
     net, total = net_and_total([a, b])
     assert total > 0
     assert net / total < 1e-13, net / total
