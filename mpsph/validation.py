@@ -22,8 +22,11 @@ PLAN = {
                     [10, 20, 40], ['laplace_dp', 'capillary_number']),
     'squircle': ([('', [])], [10, 20, 40], ['radius', 'S_contour', 'S_sph', 'circularity']),
     'layered_poiseuille': ([('', [])], [10, 20, 40], ['linf', 'l2']),
+    'hydrostatic_tank': ([('density-weighted p', []), ('Θ-form p', ['--pressure-form', 'theta'])],
+                         [10, 20, 40], ['velocity', 'pressure_noise', 'mixing']),
 }
-QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille': [10, 20]}
+QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille': [10, 20],
+            'hydrostatic_tank': [10, 20]}
 SKIP = {('static_drop', 'ratio 1000', 40)}   # ~1 h on one core; not in the default plan
 
 
@@ -64,7 +67,12 @@ def main(argv=None):
                     help='Post-process runs already in --work again instead of rerunning.')
     args = ap.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    # keep the rows of cases not run this time
     table = []
+    old = os.path.join(args.out, 'validation.json')
+    if os.path.exists(old):
+        with open(old) as f:
+            table = [r for r in json.load(f) if r['case'] not in args.cases]
     for case in args.cases:
         variants, nxs, keys = PLAN[case]
         if args.quick:
