@@ -10,14 +10,14 @@ scheme's own. Metrics: pressure noise rms(p − p_exact)/(ρ1 g H), spurious vel
 max|u|/√(gH) over time, and interface mixing: the fraction of particles more than
 2h on the wrong side of the interface.
 
-The lecture's pressure term (p_a/Θ_a² + p_b/Θ_b²) smooths the heavy layer's
-hydrostatic gradient onto the light particles next to the interface (an
-acceleration ∝ ρ1/ρ2): measured at nx = 10, t = 0.5, ratio 10: max|u| = 0.36 √(gH)
-and a pressure noise of 55 % of ρ1gH. This case therefore defaults to the
-density-weighted inter-particle pressure (``--pressure-form density_weighted``,
-Adami et al. 2013): max|u| = 4.3e-3 √(gH), noise 2.4 %. At ratio 1000 neither form
-holds the layers at rest (Θ form: max|u| = 48 √(gH); density-weighted: blows up at
-t ≈ 0.37): see the closing notes of the foundation issue.
+A stability test, not yet a success: at density ratio 10 (nx = 10) the lecture's
+pressure term (p_a/Θ_a² + p_b/Θ_b²), which smooths the heavy layer's hydrostatic
+gradient onto the light particles next to the interface, leaves rest within
+t = 0.5 (max|u| = 0.36 √(gH), pressure noise 55 % of ρ1gH); the density-weighted
+inter-particle pressure (``--pressure-form density_weighted``, Adami et al. 2013)
+holds max|u| ≈ 3e-3 √(gH) until t ≈ 0.75, then an interface instability grows
+(e-folding ≈ 0.1, max|u| = 8.9 √(gH) at t = 2). At ratio 1 the tank stays at rest
+(max|u| ≤ 5e-4 √(gH) to t = 2).
 
 Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
 c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.
@@ -93,9 +93,8 @@ class HydrostaticTank(PeriodicChannelCase):
         phases = [Phase('heavy', self.rho1, self.mu1, self.c0),
                   Phase('light', self.rho1 / self.ratio, self.mu1 / self.mu_ratio,
                         self.c0 * math.sqrt(self.ratio))]
-        kw = {} if self.options.pressure is not None else {'pressure': 'density_weighted'}
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
-                              tf=self.t_end, pfreq=10 ** 9, **kw)
+                              tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_particles(self):

@@ -22,8 +22,10 @@ PLAN = {
                     [10, 20, 40], ['laplace_dp', 'capillary_number']),
     'squircle': ([('', [])], [10, 20, 40], ['radius', 'S_contour', 'S_sph', 'circularity']),
     'layered_poiseuille': ([('', [])], [10, 20, 40], ['linf', 'l2']),
-    'hydrostatic_tank': ([('density-weighted p', []), ('Θ-form p', ['--pressure-form', 'theta'])],
-                         [10, 20, 40], ['velocity', 'pressure_noise', 'mixing']),
+    'hydrostatic_tank': ([('ratio 1', ['--density-ratio', '1']),
+                          ('ratio 10, Θ p', []),
+                          ('ratio 10, ρ-weighted p', ['--pressure-form', 'density_weighted'])],
+                         [10, 20], ['velocity', 'pressure_noise', 'mixing']),
 }
 QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille': [10, 20],
             'hydrostatic_tank': [10, 20]}
