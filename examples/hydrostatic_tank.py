@@ -3,21 +3,25 @@
 Channel 0 ≤ y ≤ H between dummy walls (Adami et al. 2012), periodic in x; heavy
 fluid (ρ1) below y = H/2, light fluid (ρ1/ratio) above, gravity −g ŷ, no surface
 tension (a flat interface needs none). The exact state is u = 0 with the
-hydrostatic pressure p(y) = ρ2 g (H − y) above the interface and
-ρ2 g H/2 + ρ1 g (H/2 − y) below. The particles start from that state (masses set
+hydrostatic pressure p(y) = p_b + ρ2 g (H − y) above the interface and
+p_b + ρ2 g H/2 + ρ1 g (H/2 − y) below (p_b: ``--background-pressure``). The particles start from that state (masses set
 from the inverse equation of state on the lattice), so every deviation is the
 scheme's own. Metrics: pressure noise rms(p − p_exact)/(ρ1 g H), spurious velocity
 max|u|/√(gH) over time, and interface mixing: the fraction of particles more than
 2h on the wrong side of the interface.
 
-A stability test, not yet a success: at density ratio 10 (nx = 10) the lecture's
-pressure term (p_a/Θ_a² + p_b/Θ_b²), which smooths the heavy layer's hydrostatic
-gradient onto the light particles next to the interface, leaves rest within
-t = 0.5 (max|u| = 0.36 √(gH), pressure noise 55 % of ρ1gH); the density-weighted
-inter-particle pressure (``--pressure-form density_weighted``, Adami et al. 2013)
-holds max|u| ≈ 3e-3 √(gH) until t ≈ 0.75, then an interface instability grows
-(e-folding ≈ 0.1, max|u| = 8.9 √(gH) at t = 2). At ratio 1 the tank stays at rest
-(max|u| ≤ 5e-4 √(gH) to t = 2).
+A stability test. Measured at nx = 10: at ratio 1 the tank stays at rest
+(max|u| ≤ 5e-4 √(gH) to t = 2). At ratio 10 the lecture's pressure term
+(p_a/Θ_a² + p_b/Θ_b²), which smooths the heavy layer's hydrostatic gradient onto
+the light particles next to the interface, leaves rest within t = 0.5
+(max|u| = 0.36 √(gH), pressure noise 55 % of ρ1gH) with or without background
+pressure. The density-weighted inter-particle pressure (``--pressure-form
+density_weighted``, Adami et al. 2013) holds 3e-3 √(gH) to t ≈ 0.75 and then
+meets the tensile instability of the low-pressure light layer (8.9 √(gH) at
+t = 2); with ``--background-pressure 10`` (× ρ1gH) it stays at rest to t = 2
+(2.4e-3 √(gH), noise 0.65 %). At ratio 100 and 1000 that combination keeps the
+pressure hydrostatic (noise 1.8 %, 2.3 %) but single light particles burst to
+0.5–0.8 √(gH).
 
 Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
 c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.
@@ -82,7 +86,7 @@ class HydrostaticTank(PeriodicChannelCase):
         return dict(nx=self.nx, height=self.H, g=self.g, rho1=self.rho1,
                     density_ratio=self.ratio, mu1=self.mu1, viscosity_ratio=self.mu_ratio,
                     c0=self.c0, t_end=self.t_end, density=self.scheme.density,
-                    pressure=self.scheme.pressure,
+                    pressure=self.scheme.pressure, p_b=self.scheme.p_b,
                     kernel=self.scheme.kernel, hdx=self.scheme.hdx)
 
     def create_scheme(self):
@@ -99,8 +103,8 @@ class HydrostaticTank(PeriodicChannelCase):
 
     def create_particles(self):
         x, y, xw, yw = self.channel_lattice()
-        p = hydrostatic_pressure(y, self.H, self.a, self.rho1, self.rho1 / self.ratio,
-                                 self.g)
+        p = self.scheme.p_b + hydrostatic_pressure(y, self.H, self.a, self.rho1,
+                                                   self.rho1 / self.ratio, self.g)
         low = y < self.a
         arrays = []
         for name, sel in (('heavy', low), ('light', ~low)):
@@ -130,7 +134,7 @@ class HydrostaticTank(PeriodicChannelCase):
         for name in ('heavy', 'light'):
             pa = last['arrays'][name]
             real = pa.tag == 0
-            exact = hydrostatic_pressure(pa.y[real], H, 0.5 * H, rho1, rho2, g)
+            exact = p['p_b'] + hydrostatic_pressure(pa.y[real], H, 0.5 * H, rho1, rho2, g)
             ys.append(pa.y[real])
             dps.append(pa.p[real] - exact)
         y, dp = np.concatenate(ys), np.concatenate(dps)

@@ -264,6 +264,8 @@ class ThetaWCSPHScheme(Scheme):
             '--pressure-form', choices=PRESSURE_FORMS, default=None, dest='pressure',
             help="Pressure term: 'theta' (lecture, default) or 'density_weighted' "
                  "(Adami et al. 2013).")
+        group.add_argument('--background-pressure', type=float, default=None, dest='p_b',
+                           help='Background pressure added to every phase, >= 0.')
         group.add_argument('--delta', type=float, default=None,
                            help='δ-SPH coefficient (continuity only), 0..1.')
         group.add_argument('--dt-factor', type=float, default=None,
@@ -281,7 +283,7 @@ class ThetaWCSPHScheme(Scheme):
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
-        for k in ('density', 'pressure', 'delta', 'dt_factor', 'kernel', 'hdx',
+        for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
                   'normal_epsilon', 'csf_density_scaling'):
             v = getattr(options, k, None)
             if v is not None:
