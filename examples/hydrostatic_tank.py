@@ -19,9 +19,10 @@ pressure. The density-weighted inter-particle pressure (``--pressure-form
 density_weighted``, Adami et al. 2013) holds 3e-3 √(gH) to t ≈ 0.75 and then
 meets the tensile instability of the low-pressure light layer (8.9 √(gH) at
 t = 2); with ``--background-pressure 10`` (× ρ1gH) it stays at rest to t = 2
-(2.4e-3 √(gH), noise 0.65 %). At ratio 100 and 1000 that combination keeps the
+(2.4e-3 √(gH), noise 0.65 %) at nx = 10, but not at nx = 20 (0.19 √(gH) by t = 2,
+like the Θ form's 0.18). At ratio 100 and 1000 that combination keeps the
 pressure hydrostatic (noise 1.8 %, 2.3 %) but single light particles burst to
-0.5–0.8 √(gH).
+0.5–0.8 √(gH). Holding a stratified layer at rest at large density ratio is open.
 
 Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
 c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.

@@ -22,7 +22,8 @@ def test_hydrostatic_tank_at_rest_and_where_the_theta_pressure_form_fails(tmp_pa
     """Measured (nx = 10, t = 2 unless said): ratio 1 stays at rest (max|u| <= 5e-4
     sqrt(gH)); at ratio 10 the density-weighted pressure with background pressure
     10 ρ1gH stays at rest (2.4e-3, pressure noise 0.65 %) while the lecture's Θ form
-    leaves rest by t = 0.5 (0.36 sqrt(gH)): the failure this test pins down."""
+    leaves rest by t = 0.5 (0.36 sqrt(gH)): the failure this test pins down. (At nx = 20
+    both forms reach ~0.19 sqrt(gH) by t = 2: docs/validation.)"""
     rest, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--density-ratio', '1'],
                       tmp_path / 'r1')
     assert rest['errors']['velocity'] < 2e-3 and rest['errors']['pressure_noise'] < 0.02
