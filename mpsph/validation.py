@@ -9,6 +9,7 @@ import argparse
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -23,10 +24,10 @@ PLAN = {
     'squircle': ([('', [])], [10, 20, 40], ['radius', 'S_contour', 'S_sph', 'circularity']),
     'layered_poiseuille': ([('', [])], [10, 20, 40], ['linf', 'l2']),
     'hydrostatic_tank': ([('ratio 1', ['--density-ratio', '1']),
-                          ('ratio 10, Θ p, p_b 10', ['--background-pressure', '10']),
-                          ('ratio 10, ρ-weighted p, p_b 10',
+                          ('ratio 10, theta p, p_b 10', ['--background-pressure', '10']),
+                          ('ratio 10, rho-weighted p, p_b 10',
                            ['--pressure-form', 'density_weighted', '--background-pressure', '10']),
-                          ('ratio 1000, ρ-weighted p, p_b 10',
+                          ('ratio 1000, rho-weighted p, p_b 10',
                            ['--density-ratio', '1000', '--pressure-form', 'density_weighted',
                             '--background-pressure', '10'])],
                          [10, 20], ['velocity', 'pressure_noise', 'mixing']),
@@ -93,7 +94,8 @@ def main(argv=None):
                 if 'failed' not in res:
                     for f in os.listdir(out):
                         if f.endswith('.png'):
-                            tag = f'{case}{"_" + label.replace(" ", "") if label else ""}_nx{nx}.png'
+                            slug = re.sub(r'[^A-Za-z0-9]+', '_', label).strip('_')
+                            tag = f'{case}{"_" + slug if slug else ""}_nx{nx}.png'
                             shutil.copy(os.path.join(out, f), os.path.join(args.out, tag))
                     if prev is not None:
                         row['order'] = {k: order(prev['errors'].get(k), res['errors'].get(k))
