@@ -54,7 +54,8 @@ class Squircle(PeriodicDropCase):
         R_eq, S_eq = squircle_equilibrium(p['side'])
         L = 2 * p['side']
         arrays = [last['arrays']['drop'], last['arrays']['matrix']]
-        ngrid = max(64, 4 * int(round(L / (p['side'] / p['nx']))))
+        # 4 grid points per particle spacing, at most 1024² (big runs)
+        ngrid = min(1024, max(64, 4 * int(round(L / (p['side'] / p['nx'])))))
         X, Y, C = grid_field(arrays, 'color', (0, L), (0, L), ngrid, periodic=True)
         lines = contour_lines(X, Y, C, 0.5)
         closed = max(lines, key=len)

@@ -53,3 +53,14 @@ def test_gpu_backends_script_runs_and_agrees(tmp_path):
     rows = json.load(open(out))['rows']
     assert [r['backend'] for r in rows] == ['openmp1', 'opencl']
     assert rows[1]['max_rel_diff_vs_first'] < 1e-8
+
+
+def test_scaling_script_runs(tmp_path):
+    script = os.path.join(ROOT, 'benchmarks', 'scaling.py')
+    proc = subprocess.run([sys.executable, script, '--nx', '6', '8', '--steps', '2',
+                           '--out', str(tmp_path)], capture_output=True, text=True,
+                          cwd=str(tmp_path))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = json.load(open(tmp_path / 'scaling.json'))['rows']
+    assert [r['particles'] for r in rows] == [144, 256]
+    assert (tmp_path / 'scaling.png').exists()

@@ -1,0 +1,87 @@
+"""Cost per particle-step and peak memory per particle against particle count (2D).
+
+Runs the squircle case (box side 2L: (2N)² particles) for S steps in a fresh process
+per size, serial unless --openmp, without post-processing, and reads the solve time
+per step from history.json and the child's peak resident memory (``ru_maxrss``). Writes a JSON table
+and a two-panel chart. Goal of the benchmark issue: flat within 20 % (O(N)) and
+<= 1 kB per particle. Example::
+
+    python benchmarks/scaling.py --nx 50 100 200 400 --steps 20
+"""
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+
+
+def run(nx, steps, openmp, tmp):
+    out = os.path.join(tmp, f'nx{nx}')
+    # the simulation only (no post-processing), so that the peak memory is the solver's
+    script = ('import sys; from mpsph.cli import load_case; '
+              'load_case("squircle")().run(sys.argv[1:])')
+    cmd = [sys.executable, '-c', script, '--nx', str(nx), '--max-steps', str(steps),
+           '-d', out, '-q'] + (['--openmp'] if openmp else [])
+    env = dict(os.environ)
+    if not openmp:
+        env['OMP_NUM_THREADS'] = '1'
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    with open(os.path.join(out, 'history.json')) as f:
+        res = json.load(f)
+    n = sum(res['particles'].values())
+    tps = res['wall_time_s'] / res['steps']
+    return {'nx': nx, 'particles': n, 'time_per_step_s': tps,
+            'us_per_particle_step': 1e6 * tps / n,
+            # ru_maxrss of children is the max over all children so far: only a
+            # growing sequence of sizes gives a per-size peak
+            'peak_rss_mb': peak_kb / 1024.0, 'rss_grew': peak_kb > before}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--nx', type=int, nargs='+', default=[50, 100, 200, 400])
+    ap.add_argument('--steps', type=int, default=20)
+    ap.add_argument('--openmp', action='store_true')
+    ap.add_argument('--out', default='docs/benchmarks/scaling')
+    a = ap.parse_args(argv)
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for nx in sorted(a.nx):
+            r = run(nx, a.steps, a.openmp, tmp)
+            rows.append(r)
+            print(f"N = {r['particles']:8d}: {r['us_per_particle_step']:.2f} us/particle-step, "
+                  f"peak RSS {r['peak_rss_mb']:.0f} MB", flush=True)
+    base = rows[0]['peak_rss_mb']
+    for r in rows[1:]:
+        # memory per particle from the growth between sizes (interpreter, compiled
+        # modules and buffers are a constant offset)
+        r['bytes_per_particle'] = ((r['peak_rss_mb'] - base) * 2 ** 20 /
+                                   (r['particles'] - rows[0]['particles']))
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, 'scaling.json'), 'w') as f:
+        json.dump({'steps': a.steps, 'openmp': a.openmp, 'rows': rows}, f, indent=1)
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    n = [r['particles'] for r in rows]
+    ax[0].semilogx(n, [r['us_per_particle_step'] for r in rows], 'o-')
+    ax[0].set_xlabel('particles')
+    ax[0].set_ylabel('µs per particle-step')
+    ax[0].set_ylim(bottom=0)
+    ax[1].loglog(n, [r['peak_rss_mb'] for r in rows], 'o-')
+    ax[1].set_xlabel('particles')
+    ax[1].set_ylabel('peak RSS [MB]')
+    fig.suptitle('squircle (2D), ' + ('OpenMP' if a.openmp else 'one core'))
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, 'scaling.png'), dpi=110)
+
+
+if __name__ == '__main__':
+    main()
