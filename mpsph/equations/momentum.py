@@ -48,7 +48,7 @@ class PressureForceNumberDensity(Equation):
         d_aw[d_idx] += fac * DWIJ[2]
 
 
-class PressureForceDensityWeighted(Equation):
+class PressureForceDensityWeighted(PressureForceNumberDensity):
     r"""**Pressure term with the density-weighted inter-particle pressure**
 
     Eq. (8) in [Adami2013]_ (PySPH's ``wc.transport_velocity.
@@ -68,13 +68,9 @@ class PressureForceDensityWeighted(Equation):
     which the Θ form smooths onto light particles (acceleration ∝ ρ_heavy/ρ_light),
     no longer reaches them. Still pairwise antisymmetric.
 
-    Properties: as :class:`PressureForceNumberDensity`. Zeroes the accelerations.
+    Properties: as :class:`PressureForceNumberDensity`, whose ``initialize``
+    (zeroing the accelerations) it inherits.
     """
-
-    def initialize(self, d_idx, d_au, d_av, d_aw):
-        d_au[d_idx] = 0.0
-        d_av[d_idx] = 0.0
-        d_aw[d_idx] = 0.0
 
     def loop(self, d_idx, d_au, d_av, d_aw, d_p, d_rho, d_m, s_idx, s_p,
              s_rho, s_m, DWIJ):

@@ -1,3 +1,3 @@
 """Post-processing: grid fields, interface contours and lengths."""
 from .fields import (contour_length, contour_lines, grid_field,  # noqa: F401
-                     interface_length_sph, polygon_area_centroid, real_particles)
+                     polygon_area_centroid, real_particles)

@@ -67,8 +67,3 @@ def polygon_area_centroid(line):
     cx = np.sum((x[:-1] + x[1:]) * cross) / (6 * a)
     cy = np.sum((y[:-1] + y[1:]) * cross) / (6 * a)
     return abs(a), np.array([cx, cy])
-
-
-def interface_length_sph(arrays):
-    r"""Lecture's :math:`S \approx \sum_a |\mathbf{n}_a| m_a/\rho_a` over real particles."""
-    return float(sum(np.sum((pa.nmag * pa.m / pa.rho)[pa.tag == 0]) for pa in arrays))
