@@ -48,7 +48,7 @@ class PressureForceNumberDensity(Equation):
         d_aw[d_idx] += fac * DWIJ[2]
 
 
-class PressureForceDensityWeighted(PressureForceNumberDensity):
+class PressureForceDensityWeighted(Equation):
     r"""**Pressure term with the density-weighted inter-particle pressure**
 
     Eq. (8) in [Adami2013]_ (PySPH's ``wc.transport_velocity.
@@ -68,9 +68,16 @@ class PressureForceDensityWeighted(PressureForceNumberDensity):
     which the Θ form smooths onto light particles (acceleration ∝ ρ_heavy/ρ_light),
     no longer reaches them. Still pairwise antisymmetric.
 
-    Properties: as :class:`PressureForceNumberDensity`, whose ``initialize``
-    (zeroing the accelerations) it inherits.
+    Properties: as :class:`PressureForceNumberDensity`. Zeroes the accelerations.
+    (Its ``initialize`` repeats that class's on purpose: PySPH's OpenCL/CUDA code
+    generator does not emit inherited methods — measured: clBuildProgram fails with
+    "implicit declaration of PressureForceDensityWeighted_initialize".)
     """
+
+    def initialize(self, d_idx, d_au, d_av, d_aw):
+        d_au[d_idx] = 0.0
+        d_av[d_idx] = 0.0
+        d_aw[d_idx] = 0.0
 
     def loop(self, d_idx, d_au, d_av, d_aw, d_p, d_rho, d_m, s_idx, s_p,
              s_rho, s_m, DWIJ):

@@ -36,11 +36,16 @@ def test_case_runs_on_openmp(name, tmp_path):
     assert any(f.endswith('.png') for f in os.listdir(out))
 
 
+# scheme variants that select other equation classes, so they compile on OpenCL too
+VARIANTS = [('static_drop', ['--density', 'continuity']),
+            ('hydrostatic_tank', ['--pressure-form', 'density_weighted'])]
+
+
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
-@pytest.mark.parametrize('name', sorted(SMALL))
-def test_case_runs_on_opencl(name, tmp_path):
-    res, out = run_small(name, tmp_path, ['--opencl', '--use-double'])
+@pytest.mark.parametrize('name, extra', [(n, []) for n in sorted(SMALL)] + VARIANTS)
+def test_case_runs_on_opencl(name, extra, tmp_path):
+    res, out = run_small(name, tmp_path, ['--opencl', '--use-double'] + extra)
     assert res['backend'] == 'opencl' and res['steps'] == 5
     assert all(np.isfinite(v) for v in res['errors'].values())
 
