@@ -29,10 +29,9 @@ c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light on
 ``--nx`` is particles across H.
 """
 import math
-import os
 
 import numpy as np
-from mpsph.case import PeriodicChannelCase
+from mpsph.case import PeriodicChannelCase, subplots
 from mpsph.schemes import Phase, ThetaWCSPHScheme
 from mpsph.validate import check_positive, check_range
 
@@ -153,19 +152,14 @@ class HydrostaticTank(PeriodicChannelCase):
         return metrics, reference, errors
 
     def _plot(self, y, dpn, hist, vel):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        fig, ax = subplots(1, 2, figsize=(10, 4))
         ax[0].plot(dpn, y, '.', ms=2)
         ax[0].set_xlabel('(p − p_hydrostatic) / (ρ1 g H)')
         ax[0].set_ylabel('y')
         ax[1].semilogy([h['t'] for h in hist], np.maximum(vel, 1e-16))
         ax[1].set_xlabel('t')
         ax[1].set_ylabel('max|u| / sqrt(gH)')
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'hydrostatic_tank.png'), dpi=100)
-        plt.close(fig)
+        self.save_figure(fig)
 
 
 App = HydrostaticTank

@@ -13,10 +13,9 @@ Defaults (``shared/reference``): H = 1, a = 0.5, μ1 = 1, μ2 = 0.1 (μ1/μ2 = 1
 is particles across H.
 """
 import math
-import os
 
 import numpy as np
-from mpsph.case import PeriodicChannelCase
+from mpsph.case import PeriodicChannelCase, subplots
 from mpsph.reference import layered_poiseuille_velocity
 from mpsph.schemes import Phase, ThetaWCSPHScheme
 from mpsph.validate import check_positive, check_range
@@ -128,11 +127,8 @@ class LayeredPoiseuille(PeriodicChannelCase):
         return metrics, reference, errors
 
     def _plot(self, y, u, p):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
         yy = np.linspace(0, p['height'], 300)
-        fig, ax = plt.subplots(figsize=(5, 4))
+        fig, ax = subplots(figsize=(5, 4))
         ax.plot(u, y, '.', ms=3, label='SPH')
         ax.plot(layered_poiseuille_velocity(yy, p['interface'], p['height'], p['mu1'],
                                             p['mu2'], p['rho1'] * p['g'],
@@ -141,9 +137,7 @@ class LayeredPoiseuille(PeriodicChannelCase):
         ax.set_xlabel('u')
         ax.set_ylabel('y')
         ax.legend()
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'layered_poiseuille.png'), dpi=100)
-        plt.close(fig)
+        self.save_figure(fig)
 
 
 App = LayeredPoiseuille

@@ -11,11 +11,10 @@ so the oscillation is damped by t ≈ 1), c0 = 10 √(σ/(ρ R_eq)); density and
 viscosity ratios are options (``-h``). ``--nx`` is particles across the side L.
 """
 import math
-import os
 
 import numpy as np
 
-from mpsph.case import PeriodicDropCase
+from mpsph.case import PeriodicDropCase, subplots
 from mpsph.postprocess import (contour_length, contour_lines, grid_field,
                                polygon_area_centroid)
 from mpsph.reference import squircle_equilibrium
@@ -82,10 +81,7 @@ class Squircle(PeriodicDropCase):
         return metrics, reference, errors
 
     def _plot(self, hist, S_eq, X, Y, C, closed, R_eq, centre):
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+        fig, ax = subplots(1, 2, figsize=(10, 4.2))
         ax[0].plot([h['t'] for h in hist], [h['S'] for h in hist], label='SPH  Σ|n|m/ρ')
         ax[0].axhline(S_eq, color='k', ls='--', label='circle of equal area')
         ax[0].set_xlabel('t')
@@ -98,9 +94,7 @@ class Squircle(PeriodicDropCase):
                    'k--', lw=1, label='R_eq')
         ax[1].set_aspect('equal')
         ax[1].legend(loc='upper right')
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'squircle.png'), dpi=100)
-        plt.close(fig)
+        self.save_figure(fig)
 
 
 App = Squircle

@@ -13,7 +13,7 @@ Default parameters (Adami, Hu & Adams 2010 use the same box and σ): R = 0.25,
 """
 import numpy as np
 
-from mpsph.case import PeriodicDropCase
+from mpsph.case import PeriodicDropCase, subplots
 from mpsph.reference import laplace_pressure_jump
 from mpsph.validate import check_positive
 
@@ -101,11 +101,7 @@ class StaticDrop(PeriodicDropCase):
         return metrics, reference, errors
 
     def _plot(self, hist, ca, d, m, c):
-        import os
-        import matplotlib
-        matplotlib.use('Agg')
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+        fig, ax = subplots(1, 2, figsize=(10, 4))
         for pa in (d, m):
             r = np.hypot(pa.x - c, pa.y - c)
             ax[0].plot(r, pa.p, '.', ms=2, label=pa.name)
@@ -117,9 +113,7 @@ class StaticDrop(PeriodicDropCase):
         ax[1].semilogy([h['t'] for h in hist], np.maximum(ca, 1e-16))
         ax[1].set_xlabel('t')
         ax[1].set_ylabel('Ca = max|u| μ/σ')
-        fig.tight_layout()
-        fig.savefig(os.path.join(self.output_dir, 'static_drop.png'), dpi=100)
-        plt.close(fig)
+        self.save_figure(fig)
 
 
 def laplace_jump_from_particles(drop, matrix, centre, R):

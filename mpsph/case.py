@@ -25,6 +25,14 @@ def backend_name():
     return 'cython-openmp' if cfg.use_openmp else 'cython'
 
 
+def subplots(*args, **kw):
+    """``matplotlib.pyplot.subplots`` on the non-interactive Agg backend."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    return plt.subplots(*args, **kw)
+
+
 class MpsphCase(Application):
     """A validation case.
 
@@ -144,6 +152,13 @@ class MpsphCase(Application):
             json.dump(info, f)
 
     # -- post-processing -------------------------------------------------
+    def save_figure(self, fig):
+        """Write ``fig`` as ``<case_name>.png`` in the output directory and close it."""
+        import matplotlib.pyplot as plt
+        fig.tight_layout()
+        fig.savefig(os.path.join(self.output_dir, f'{self.case_name}.png'), dpi=100)
+        plt.close(fig)
+
     def evaluate(self, run, last):
         raise NotImplementedError
 
