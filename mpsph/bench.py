@@ -13,7 +13,6 @@ import csv
 import json
 import os
 import shlex
-import subprocess
 import sys
 
 
@@ -25,13 +24,11 @@ def parse_variant(text):
 
 
 def run(case, nx, opts, out):
-    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx), '-d', out,
-           '-q'] + opts
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        return None, proc.stderr.strip().splitlines()[-1] if proc.stderr else 'failed'
-    with open(os.path.join(out, 'results.json')) as f:
-        return json.load(f), None
+    from mpsph.cli import run_in_subprocess
+    res, proc = run_in_subprocess(case, ['--nx', str(nx)] + opts, out)
+    if res is None:
+        return None, (proc.stderr.strip().splitlines() or ['failed'])[-1]
+    return res, None
 
 
 def pareto(points):

@@ -65,6 +65,23 @@ def run_case(name, argv):
     return app
 
 
+def run_in_subprocess(case, args, out):
+    """Run ``mpsph run case args -d out -q`` in a fresh interpreter.
+
+    A fresh process per run: compyle's backend configuration (OpenMP, OpenCL,
+    double precision) is process-global and must not leak between runs.
+    Returns ``(results, proc)``; ``results`` (results.json) is None on failure.
+    """
+    import json
+    import subprocess
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case] + list(args) + ['-d', str(out), '-q']
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        return None, proc
+    with open(os.path.join(out, 'results.json')) as f:
+        return json.load(f), proc
+
+
 def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv or argv[0] in ('-h', '--help'):

@@ -15,6 +15,8 @@ import subprocess
 import sys
 import time
 
+from mpsph.cli import run_in_subprocess
+
 # case: (list of (label, extra args)), resolutions, error keys to tabulate
 PLAN = {
     'static_drop': ([('ratio 1', ['--t-end', '0.5']),
@@ -40,20 +42,21 @@ SKIP = {('static_drop', 'ratio 1000', 40)}   # ~1 h on one core; not in the defa
 def run_one(case, nx, extra, workdir, reprocess=False):
     out = os.path.join(workdir, f'{case}_nx{nx}' + ('_' + '_'.join(extra).replace('-', '')
                                                      if extra else ''))
+    t0 = time.perf_counter()
     if reprocess and os.path.exists(os.path.join(out, 'history.json')):
         # post-process the existing run again (after a change of metrics)
         cmd = [sys.executable, '-c', 'import sys, glob; from mpsph.cli import load_case; '
                'app = load_case(sys.argv[1])(); '
                'app.post_process(glob.glob(sys.argv[2] + "/*.info")[0])', case, out]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        res = None
+        if proc.returncode == 0:
+            with open(os.path.join(out, 'results.json')) as f:
+                res = json.load(f)
     else:
-        cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx), '-d', out,
-               '-q'] + extra
-    t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
+        res, proc = run_in_subprocess(case, ['--nx', str(nx)] + extra, out)
+    if res is None:
         return {'case': case, 'failed': proc.stderr[-1500:]}, out
-    with open(os.path.join(out, 'results.json')) as f:
-        res = json.load(f)
     res['total_s'] = time.perf_counter() - t0
     return res, out
 

@@ -78,21 +78,14 @@ def periodic(L):
 
 
 def run_cli(case, args, out):
-    """Run ``mpsph run case args`` in a fresh interpreter; return (results, history).
-
-    A fresh process per run: compyle's backend configuration (OpenMP, OpenCL,
-    double precision) is process-global and must not leak between tests.
-    """
+    """Run ``mpsph run case args`` in a fresh interpreter; return (results, history)."""
     import json
     import os
-    import subprocess
-    import sys
-    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case] + list(args) + ['-d', str(out), '-q']
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise AssertionError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    with open(os.path.join(out, 'results.json')) as f:
-        results = json.load(f)
+    from mpsph.cli import run_in_subprocess
+    results, proc = run_in_subprocess(case, args, out)
+    if results is None:
+        raise AssertionError(f"{' '.join(proc.args)} failed:\n{proc.stdout[-3000:]}\n"
+                             f"{proc.stderr[-3000:]}")
     with open(os.path.join(out, 'history.json')) as f:
         history = json.load(f)
     return results, history
