@@ -47,19 +47,15 @@ class StaticDrop(PeriodicDropCase):
                            help='Start the drop at the Laplace pressure σ/R (through its '
                                 'particle masses) instead of at rest pressure.')
 
-    def create_particles(self):
-        arrays = super().create_particles()
+    def drop_density(self):
         if not self.options.preset_laplace:
-            return arrays
+            return None
         # the drop's pressure exceeds the matrix's rest pressure by σ/R
         dp = laplace_pressure_jump(self.sigma, self.R, 2)
         theta = self.scheme.lattice_theta()
         pm = self.scheme.phase('matrix')
         p_matrix = pm.rho0 * pm.c0 ** 2 / pm.gamma * (theta ** pm.gamma - 1.0)
-        rho_in = self.scheme.density_for_pressure('drop', p_matrix + dp)
-        drop = arrays[0]
-        return [self.scheme.make_phase_array('drop', x=drop.x, y=drop.y, rho=rho_in),
-                arrays[1]]
+        return float(self.scheme.density_for_pressure('drop', p_matrix + dp))
 
     def extra_history(self, solver):
         d, m = self._history_arrays()

@@ -277,8 +277,13 @@ class PeriodicDropCase(MpsphCase):
         x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
         x, y = x.ravel(), y.ravel()
         mask = self.inside(x, y)
-        return [self.scheme.make_phase_array('drop', x=x[mask], y=y[mask]),
+        return [self.scheme.make_phase_array('drop', x=x[mask], y=y[mask],
+                                             rho=self.drop_density()),
                 self.scheme.make_phase_array('matrix', x=x[~mask], y=y[~mask])]
+
+    def drop_density(self):
+        """Initial drop density (None: the phase's ρ0)."""
+        return None
 
 
 class PeriodicChannelCase(MpsphCase):
