@@ -18,7 +18,7 @@ from mpsph.case import PeriodicDropCase, subplots
 from mpsph.postprocess import (contour_length, contour_lines, grid_field,
                                polygon_area_centroid)
 from mpsph.reference import squircle_equilibrium
-from mpsph.validate import check_positive
+from mpsph.validate import check_positive, check_range
 
 
 class Squircle(PeriodicDropCase):
@@ -33,16 +33,21 @@ class Squircle(PeriodicDropCase):
 
     def add_geometry_options(self, group):
         group.add_argument('--side', type=float, default=0.5, help='Square side L.')
+        group.add_argument('--box', type=float, default=None,
+                           help='Side of the periodic box, > 1.5 L (default 2 L; PySPH\'s '
+                                'square_droplet: L = 0.3 in a unit box).')
 
     def consume_geometry(self):
         self.side = check_positive('side', self.options.side)
-        self.L = 2.0 * self.side
+        box = self.options.box
+        self.L = 2.0 * self.side if box is None else check_range(
+            'box', box, lo=1.5 * self.side, hi=1e3 * self.side)
         self.dx = self.side / self.nx
         self.R_eq, self.S_eq = squircle_equilibrium(self.side)
         self.R_ref = self.R_eq
 
     def geometry_parameters(self):
-        return {'side': self.side}
+        return {'side': self.side, 'box': self.L}
 
     def inside(self, x, y):
         lo, hi = 0.5 * (self.L - self.side), 0.5 * (self.L + self.side)
@@ -51,31 +56,23 @@ class Squircle(PeriodicDropCase):
     def evaluate(self, run, last):
         p = run['parameters']
         R_eq, S_eq = squircle_equilibrium(p['side'])
-        L = 2 * p['side']
+        L = p.get('box', 2 * p['side'])
         arrays = [last['arrays']['drop'], last['arrays']['matrix']]
-        # 4 grid points per particle spacing, at most 1024² (big runs)
-        ngrid = min(1024, max(64, 4 * int(round(L / (p['side'] / p['nx'])))))
-        X, Y, C = grid_field(arrays, 'color', (0, L), (0, L), ngrid, periodic=True)
-        lines = contour_lines(X, Y, C, 0.5)
-        closed = max(lines, key=len)
-        area, centre = polygon_area_centroid(closed)
-        dist = np.hypot(closed[:, 0] - centre[0], closed[:, 1] - centre[1])
+        shape = contour_circle(arrays, 'color', L, p['side'] / p['nx'])
+        X, Y, C, closed, centre = (shape.pop(k) for k in ('X', 'Y', 'C', 'closed', 'centre'))
         hist = run['history']
         S_sph = hist[-1]['S']
-        metrics = {
-            'radius_contour_mean': float(np.mean(dist)),
-            'radius_contour_area': float(math.sqrt(area / math.pi)),
-            'radius_contour_spread': float((dist.max() - dist.min()) / np.mean(dist)),
-            'S_contour': contour_length(lines),
-            'S_sph': S_sph,
-            'S_t': [rec['t'] for rec in hist], 'S': [rec['S'] for rec in hist],
-        }
+        metrics = dict(shape, S_sph=S_sph, **{
+            'S_t': [rec['t'] for rec in hist], 'S': [rec['S'] for rec in hist]})
         reference = {'radius': R_eq, 'S': S_eq}
         errors = {
             'radius': abs(metrics['radius_contour_mean'] - R_eq) / R_eq,
             'S_sph': abs(S_sph - S_eq) / S_eq,
             'S_contour': abs(metrics['S_contour'] - S_eq) / S_eq,
             'circularity': metrics['radius_contour_spread'],
+            # residual currents once the drop has relaxed (second half of the run)
+            'capillary_number': max(rec['umax'] for rec in hist
+                                    if rec['t'] >= 0.5 * hist[-1]['t']) * p['mu'] / p['sigma'],
         }
         self._plot(hist, S_eq, X, Y, C, closed, R_eq, centre)
         return metrics, reference, errors
@@ -95,6 +92,26 @@ class Squircle(PeriodicDropCase):
         ax[1].set_aspect('equal')
         ax[1].legend(loc='upper right')
         self.save_figure(fig)
+
+
+def contour_circle(arrays, prop, L, dx):
+    """The c = 0.5 contour of ``prop`` in the periodic box [0, L]²: radius and length.
+
+    Grid of 4 points per particle spacing (at most 1024²). Returns the mean
+    distance of the contour from its centroid, the equal-area radius, the
+    spread (max − min)/mean, the contour length, and the grid/contour for plots.
+    """
+    ngrid = min(1024, max(64, 4 * int(round(L / dx))))
+    X, Y, C = grid_field(arrays, prop, (0, L), (0, L), ngrid, periodic=True)
+    lines = contour_lines(X, Y, C, 0.5)
+    closed = max(lines, key=len)
+    area, centre = polygon_area_centroid(closed)
+    dist = np.hypot(closed[:, 0] - centre[0], closed[:, 1] - centre[1])
+    return {'radius_contour_mean': float(np.mean(dist)),
+            'radius_contour_area': float(math.sqrt(area / math.pi)),
+            'radius_contour_spread': float((dist.max() - dist.min()) / np.mean(dist)),
+            'S_contour': contour_length(lines),
+            'X': X, 'Y': Y, 'C': C, 'closed': closed, 'centre': centre}
 
 
 App = Squircle

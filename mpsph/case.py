@@ -167,7 +167,11 @@ class MpsphCase(Application):
         self.read_info(info_fname)
         with open(os.path.join(self.output_dir, 'history.json')) as f:
             run = json.load(f)
-        last = load(self.output_files[-1]) if self.output_files else None
+        if not self.output_files:
+            print(f'{self.case_name}: no output files in {self.output_dir} '
+                  '(--disable-output?), so no results.json: the errors need the final state.')
+            return None
+        last = load(self.output_files[-1])
         metrics, reference, errors = self.evaluate(run, last)
         results = {
             'case': self.case_name,
@@ -268,9 +272,9 @@ class PeriodicDropCase(MpsphCase):
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_domain(self):
-        from pysph.base.nnps import DomainManager
-        return DomainManager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
-                             periodic_in_x=True, periodic_in_y=True)
+        from mpsph.domain import domain_manager
+        return domain_manager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
+                              periodic_in_x=True, periodic_in_y=True)
 
     def create_particles(self):
         dx = self.dx
@@ -294,8 +298,8 @@ class PeriodicChannelCase(MpsphCase):
     """
 
     def create_domain(self):
-        from pysph.base.nnps import DomainManager
-        return DomainManager(xmin=0, xmax=self.width, periodic_in_x=True)
+        from mpsph.domain import domain_manager
+        return domain_manager(xmin=0, xmax=self.width, periodic_in_x=True)
 
     def channel_lattice(self):
         """Fluid lattice (x, y) and wall lattice (xw, yw): enough wall layers for

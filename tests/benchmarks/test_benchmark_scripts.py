@@ -9,16 +9,21 @@ import pytest
 from tests.conftest import ROOT, opencl_available
 
 
-def test_peer_step_cost_runs(tmp_path):
-    script = os.path.join(ROOT, 'benchmarks', 'peer_step_cost.py')
+def test_peer_comparison_runs(tmp_path):
+    script = os.path.join(ROOT, 'benchmarks', 'peer_comparison.py')
     proc = subprocess.run([sys.executable, script, '--steps', '2', '--repeat', '1',
-                           '--schemes', 'adami', '--out', str(tmp_path)],
+                           '--schemes', 'adami', '--scenes', 'static_drop', '--accuracy',
+                           '--t-scale', '0.004', '--out', str(tmp_path)],
                           capture_output=True, text=True, cwd=str(tmp_path))
     assert proc.returncode == 0, proc.stderr[-2000:]
-    with open(tmp_path / 'peer_step_cost_threads1.json') as f:
-        res = json.load(f)['results']
-    assert set(res) == {'mpsph', 'pysph-adami'}
-    assert all(r['ms_per_step'] > 0 for r in res.values())
+    with open(tmp_path / 'peer_comparison_threads1.json') as f:
+        rows = json.load(f)['rows']
+    assert [(r['scene'], r['method']) for r in rows] == [('static_drop', 'mpsph'),
+                                                         ('static_drop', 'adami')]
+    for r in rows:
+        assert r['ms_per_step'] > 0 and r['steps_to_t_end'] > 0
+        assert set(r['errors']) >= {'laplace_dp', 'capillary_number'}
+    assert (tmp_path / 'peer_comparison_threads1.png').exists()
 
 
 def test_mpsph_bench_writes_table_and_chart(tmp_path):
