@@ -131,9 +131,11 @@ class HydrostaticTank(PeriodicChannelCase):
         H, g, rho1 = p['height'], p['g'], p['rho1']
         rho2 = rho1 / p['density_ratio']
         ys, dps = [], []
+        escaped = 0
         for name in ('heavy', 'light'):
             pa = last['arrays'][name]
             real = pa.tag == 0
+            escaped += int(np.count_nonzero((pa.y[real] < 0) | (pa.y[real] > H)))
             exact = p['p_b'] + hydrostatic_pressure(pa.y[real], H, 0.5 * H, rho1, rho2, g)
             ys.append(pa.y[real])
             dps.append(pa.p[real] - exact)
@@ -144,6 +146,8 @@ class HydrostaticTank(PeriodicChannelCase):
         metrics = {'pressure_noise': float(np.sqrt(np.mean(dp ** 2)) / scale),
                    'velocity_max': max(vel), 'velocity_final': vel[-1],
                    'mixing_final': hist[-1]['mixing'],
+                   'mixing_max': max(rec['mixing'] for rec in hist),
+                   'escaped_particles': escaped,
                    'velocity_t': [rec['t'] for rec in hist], 'velocity': vel}
         reference = {'pressure_noise': 0.0, 'velocity': 0.0, 'mixing': 0.0}
         errors = {'pressure_noise': metrics['pressure_noise'],

@@ -62,7 +62,9 @@ class StaticDrop(PeriodicDropCase):
         for pa in (d, m):
             if pa.gpu is not None:
                 pa.gpu.pull('x', 'y', 'p', 'tag')
-        return {'laplace_dp': laplace_jump_from_particles(d, m, self.L / 2, self.R)}
+        c = self.L / 2
+        return {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R),
+                'mixing': mixing_fraction(d, m, c, self.R)}
 
     def evaluate(self, run, last):
         hist = run['history']
@@ -80,6 +82,7 @@ class StaticDrop(PeriodicDropCase):
         dp_exact = laplace_pressure_jump(sigma, R, 2)
         ca = [rec['umax'] * mu / sigma for rec in hist]
         metrics = {'laplace_dp': dp, 'laplace_dp_std': float(np.std(dps)),
+                   'mixing_max': max(rec['mixing'] for rec in hist),
                    'capillary_number_max': max(ca),
                    'capillary_number_final': ca[-1],
                    'capillary_number_t': [rec['t'] for rec in hist],
@@ -121,6 +124,18 @@ def laplace_jump_from_particles(drop, matrix, centre, R):
         r = np.hypot(pa.x[real] - centre, pa.y[real] - centre)
         out.append(float(np.mean(pa.p[real][sel(r)])))
     return out[0] - out[1]
+
+
+def mixing_fraction(drop, matrix, centre, R):
+    """Fraction of the real particles more than 2h on the wrong side of r = R."""
+    h = drop.h[0]
+    wrong, total = 0, 0
+    for pa, bad in ((drop, lambda r: r > R + 2 * h), (matrix, lambda r: r < R - 2 * h)):
+        real = pa.tag == 0
+        r = np.hypot(pa.x[real] - centre, pa.y[real] - centre)
+        wrong += int(np.count_nonzero(bad(r)))
+        total += int(np.count_nonzero(real))
+    return wrong / total
 
 
 App = StaticDrop

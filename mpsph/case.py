@@ -88,6 +88,9 @@ class MpsphCase(Application):
             self.record_history(solver, step)
 
     def record_history(self, solver, step):
+        why = self._diverged()
+        if why:
+            self._blow_up(solver, why)
         rec = {'t': float(solver.t), 'step': int(step)}
         umax = 0.0
         mom = np.zeros(3)
@@ -95,26 +98,37 @@ class MpsphCase(Application):
         S = 0.0
         for pa in self._history_arrays():
             if pa.gpu is not None:
-                pa.gpu.pull('u', 'v', 'w', 'm', 'tag')
+                pa.gpu.pull('m')      # the rest was pulled by _diverged
             real = pa.tag == 0
             u, v, w, m = pa.u[real], pa.v[real], pa.w[real], pa.m[real]
             speed = np.sqrt(u * u + v * v + w * w)
-            if not np.all(np.isfinite(speed)):
-                self._blow_up(solver, f"non-finite velocity in '{pa.name}'")
             umax = max(umax, float(speed.max()) if speed.size else 0.0)
             mom += [np.sum(m * u), np.sum(m * v), np.sum(m * w)]
             mabs += float(np.sum(m * speed))
             if 'S' in pa.constants:
                 S += float(pa.S[0])
-        cmax = max(p.c0 for p in self.scheme.phases)
-        if umax > cmax:
-            self._blow_up(solver, f'max |u| = {umax:.3g} exceeds the sound speed {cmax:.3g}')
         rec.update(umax=umax, momentum=mom.tolist(), momentum_abs=mabs, S=S)
         rec.update(self.extra_history(solver))
         self.history.append(rec)
 
     def extra_history(self, solver):
         return {}
+
+    def _diverged(self):
+        """Why the particle state has diverged (the history check's criteria), or None."""
+        cmax = max(p.c0 for p in self.scheme.phases)
+        for pa in self._history_arrays():
+            if pa.gpu is not None:
+                pa.gpu.pull('x', 'y', 'z', 'u', 'v', 'w', 'tag')
+            real = pa.tag == 0
+            for prop in ('x', 'y', 'z', 'u', 'v', 'w'):
+                if not np.all(np.isfinite(pa.get(prop)[real])):
+                    return f"non-finite {prop} in '{pa.name}'"
+            speed = np.sqrt(pa.u[real] ** 2 + pa.v[real] ** 2 + pa.w[real] ** 2)
+            if speed.size and speed.max() > cmax:
+                return (f"max |u| = {speed.max():.3g} in '{pa.name}' exceeds the sound "
+                        f"speed {cmax:.3g}")
+        return None
 
     def _blow_up(self, solver, why):
         self._save_history()
@@ -134,7 +148,17 @@ class MpsphCase(Application):
 
     def solve(self):
         t0 = time.perf_counter()
-        super().solve()
+        try:
+            super().solve()
+        except BlowUpError:
+            raise
+        except Exception as exc:
+            # A state that diverged between two history checks usually breaks
+            # PySPH first (NNPS: "Number of cells is negative"): say so.
+            bad = self._diverged()
+            if bad is None:
+                raise
+            self._blow_up(self.solver, f'{bad} ({type(exc).__name__}: {exc})')
         self.wall_time = time.perf_counter() - t0
         if not self.history or self.history[-1]['step'] != self.solver.count:
             self.record_history(self.solver, self.solver.count)

@@ -4,6 +4,7 @@ import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from tests.conftest import ROOT, opencl_available
@@ -69,3 +70,35 @@ def test_scaling_script_runs(tmp_path):
     rows = json.load(open(tmp_path / 'scaling.json'))['rows']
     assert [r['particles'] for r in rows] == [144, 256]
     assert (tmp_path / 'scaling.png').exists()
+
+
+def test_stability_map_runs_and_finds_the_mass_summation_failure(tmp_path):
+    script = os.path.join(ROOT, 'benchmarks', 'stability.py')
+    proc = subprocess.run([sys.executable, script, 'map', '--quick', '--scenes', 'tank',
+                           '--t-scale', '0.01', '--out', str(tmp_path)],
+                          capture_output=True, text=True, cwd=str(tmp_path))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = json.load(open(tmp_path / 'stability_map.json'))['rows']
+    state = {(r['method'], r['density_ratio']): r['state'] for r in rows}
+    assert len(state) == 6
+    # ρ = Σ m_b W_ab smears 1000:1 across the interface: the light particles next to
+    # it get a density far from their own and the first step explodes
+    assert state[('rho', 1000)] == 'unstable'
+    assert state[('theta', 1)] == 'stable'
+    assert (tmp_path / 'stability_map.png').exists()
+
+
+def test_nearest_distances_on_a_lattice():
+    sys.path.insert(0, os.path.join(ROOT, 'benchmarks'))
+    try:
+        from stability import nearest_distances
+    finally:
+        sys.path.pop(0)
+    from tests.helpers import lattice
+    from pysph.base.utils import get_particle_array
+    x, y = lattice(30, 0.1)
+    half = x < 1.5
+    arrays = [get_particle_array(name=n, x=x[s], y=y[s]) for n, s in (('a', half),
+                                                                         ('b', ~half))]
+    d = nearest_distances(arrays)
+    assert d.shape == (900,) and np.allclose(d, 0.1)

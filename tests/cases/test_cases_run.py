@@ -98,6 +98,20 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     assert all(np.all(np.isfinite(pa.u)) for pa in arrays.values())
 
 
+def test_divergence_inside_pysph_is_reported_as_a_blow_up(tmp_path):
+    """Plain mass summation at 1000:1 explodes within the first step, before any
+    history check: PySPH's NNPS fails first and the case must still say why."""
+    import subprocess
+    import sys
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '6',
+           '--density', 'mass', '--density-ratio', '1000', '--viscosity-ratio', '100',
+           '--c-ratio', '31.6', '--t-end', '0.01', '-d', str(tmp_path), '-q']
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 3, proc.stderr[-2000:]
+    msg = proc.stderr.strip().splitlines()[-1]
+    assert 'blew up' in msg and 'exceeds the sound speed' in msg and 'NNPS' in msg
+
+
 def test_static_drop_preset_laplace_starts_at_the_jump(tmp_path):
     from pysph.solver.utils import load
     from mpsph.examples.static_drop import laplace_jump_from_particles

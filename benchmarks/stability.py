@@ -1,0 +1,247 @@
+"""Where the standard density forms fail: stability maps, pressure noise, particle clustering.
+
+``map``: the static drop and the two-layer hydrostatic tank over density ratio
+× c0/U_ref × time-step factor (a fraction of the scheme's own dt limit), for
+three density forms: Θ summation (mpsph, ``--density summation``), plain mass
+summation ρ = Σ m_b W_ab (``--density mass``) and continuity + δ-SPH
+(``--density continuity``, δ = 0.1). c0 is the heavy phase's sound speed
+(U_ref: the capillary velocity √(σ/(ρR)) for the drop, √(gH) for the tank); the
+light phase has equal stiffness ρ0c0² (c0 √ratio), μ ratio = min(ratio, 100).
+Every point is classified by numbers:
+
+* ``unstable``: the run stopped (non-finite velocity or max|u| > c0: mpsph's
+  blow-up guard, exit code 3) or a particle left the fluid domain (tank: y < 0
+  or y > H);
+* ``mixing``: at some recorded time more than 1 % of the particles were more
+  than 2h on the wrong side of the initial interface;
+* ``disturbed``: neither, but max|u| exceeded U_ref: the state at rest is lost
+  (a burst of single particles, or a start-up transient of that size);
+* ``stable`` otherwise (max|u|/U_ref is recorded as well).
+
+``noise``: tank at rest, pressure noise rms(p − p_hydrostatic)/(ρ1 g H) and
+max|u|/√(gH), continuity with δ = 0.1 against δ = 0, summation for reference.
+
+``clustering``: nearest inter-particle distance (in Δx) after a static-drop run
+with the cubic spline against the Wendland C4 and quintic kernels (the
+pairing/subkernel effect; Szewc, Pozorski & Minier 2012).
+
+Usage::
+
+    python benchmarks/stability.py map [--quick]
+    python benchmarks/stability.py noise
+    python benchmarks/stability.py clustering
+"""
+import argparse
+import itertools
+import json
+import math
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+METHODS = {'theta': ['--density', 'summation'], 'rho': ['--density', 'mass'],
+           'continuity': ['--density', 'continuity']}
+RATIOS = [1, 10, 100, 1000]
+MACH = [10, 20, 40]
+DT_FACTORS = [0.5, 1.0, 1.5]
+SCENES = {
+    # case, fixed options, t_end
+    'static_drop': ('static_drop', ['--nx', '8'], 0.05),
+    'tank': ('hydrostatic_tank', ['--nx', '10'], 1.0),
+}
+MIXING_LIMIT = 0.01
+
+
+def scene_options(scene, ratio, mach, dt_factor):
+    opts = ['--density-ratio', str(ratio), '--viscosity-ratio', str(min(ratio, 100)),
+            '--mach-factor', str(mach), '--dt-factor', str(dt_factor)]
+    if scene == 'static_drop':
+        opts += ['--c-ratio', repr(math.sqrt(ratio))]   # the tank sets equal stiffness itself
+    return opts
+
+
+def classify(res, proc):
+    """('stable' | 'mixing' | 'unstable', details) of one run."""
+    if res is None:
+        why = (proc.stderr.strip().splitlines() or ['failed'])[-1]
+        if proc.returncode != 3:
+            raise RuntimeError(f'run failed for another reason than a blow-up: {why}')
+        return 'unstable', {'why': why}
+    m = res['metrics']
+    umax = max(m.get('velocity', m.get('capillary_number', [0.0])))
+    if res['case'] == 'static_drop':
+        # capillary number = max|u| μ/σ: back to max|u|/U_ref
+        p = res['parameters']
+        umax = umax * p['sigma'] / p['mu'] / math.sqrt(p['sigma'] / (p['rho'] * p['radius']))
+    d = {'umax_over_uref': float(umax), 'mixing_max': m['mixing_max']}
+    if m.get('escaped_particles', 0) > 0:
+        return 'unstable', dict(d, why=f"{m['escaped_particles']} particles left the domain")
+    if m['mixing_max'] > MIXING_LIMIT:
+        return 'mixing', d
+    if umax > 1.0:
+        return 'disturbed', d
+    return 'stable', d
+
+
+def study_map(a):
+    from mpsph.cli import run_in_subprocess
+    ratios, machs, dts = (RATIOS, MACH, DT_FACTORS) if not a.quick else ([1, 1000], [10], [1.0])
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for scene in a.scenes:
+            case, fixed, t_end = SCENES[scene]
+            for method, r, mach, f in itertools.product(METHODS, ratios, machs, dts):
+                opts = fixed + METHODS[method] + scene_options(scene, r, mach, f) + [
+                    '--t-end', str(t_end * a.t_scale)]
+                out = os.path.join(tmp, f'{scene}_{method}_{r}_{mach}_{f}')
+                res, proc = run_in_subprocess(case, opts, out)
+                state, d = classify(res, proc)
+                rows.append(dict(scene=scene, method=method, density_ratio=r, mach=mach,
+                                 dt_factor=f, state=state, **d))
+                print(f'{scene:11s} {method:10s} ratio {r:5d} c0/U {mach:3d} dt x{f:<4} '
+                      f'{state:9s} {d}', flush=True)
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, 'stability_map.json'), 'w') as fh:
+        json.dump({'t_end': {s: SCENES[s][2] * a.t_scale for s in a.scenes},
+                   'mixing_limit': MIXING_LIMIT, 'rows': rows}, fh, indent=1)
+    chart_map(rows, a.scenes, ratios, machs, dts, os.path.join(a.out, 'stability_map.png'))
+    return rows
+
+
+def chart_map(rows, scenes, ratios, machs, dts, path):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+    code = {'stable': 0, 'disturbed': 1, 'mixing': 2, 'unstable': 3}
+    cmap = ListedColormap(['#4caf50', '#fdd835', '#ff9800', '#e53935'])
+    fig, axes = plt.subplots(len(scenes), len(METHODS), squeeze=False,
+                             figsize=(4.2 * len(METHODS), 2.6 * len(scenes) + 0.6))
+    cols = list(itertools.product(machs, dts))
+    for i, scene in enumerate(scenes):
+        for j, method in enumerate(METHODS):
+            ax = axes[i][j]
+            grid = np.full((len(ratios), len(cols)), np.nan)
+            for row in rows:
+                if row['scene'] == scene and row['method'] == method:
+                    grid[ratios.index(row['density_ratio']),
+                         cols.index((row['mach'], row['dt_factor']))] = code[row['state']]
+            ax.imshow(grid, cmap=cmap, vmin=0, vmax=3, origin='lower', aspect='auto')
+            ax.set_yticks(range(len(ratios)), [str(r) for r in ratios])
+            ax.set_xticks(range(len(cols)), [f'{m}\n×{f}' for m, f in cols], fontsize=7)
+            ax.set_title(f'{scene}: {method}', fontsize=10)
+            if j == 0:
+                ax.set_ylabel('density ratio')
+            if i == len(scenes) - 1:
+                ax.set_xlabel('c0/U_ref, dt factor')
+    fig.suptitle('green stable · yellow disturbed (max|u| > U_ref) · orange interface mixing '
+                 '(> 1 % beyond 2h) · red unstable (blow-up or escape)',
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def study_noise(a):
+    from mpsph.cli import run_in_subprocess
+    variants = {'continuity, δ = 0.1': ['--density', 'continuity', '--delta', '0.1'],
+                'continuity, δ = 0': ['--density', 'continuity', '--delta', '0'],
+                'Θ summation': ['--density', 'summation']}
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for ratio in a.ratios:
+            for name, opts in variants.items():
+                out = os.path.join(tmp, f'{ratio}_{len(rows)}')
+                res, proc = run_in_subprocess('hydrostatic_tank', [
+                    '--nx', str(a.nx), '--density-ratio', str(ratio),
+                    '--viscosity-ratio', str(min(ratio, 100)),
+                    '--t-end', str(2.0 * a.t_scale)] + opts, out)
+                row = {'variant': name, 'density_ratio': ratio, 'nx': a.nx}
+                if res is None:
+                    row['state'] = 'unstable'
+                else:
+                    e = res['errors']
+                    row.update(state='ran', pressure_noise=e['pressure_noise'],
+                               velocity_max=e['velocity'], wall_time_s=res['wall_time_s'])
+                rows.append(row)
+                print(row, flush=True)
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, 'tank_noise.json'), 'w') as fh:
+        json.dump(rows, fh, indent=1)
+    return rows
+
+
+def nearest_distances(arrays):
+    """Distance of every real particle to its nearest neighbour (brute force, chunked)."""
+    from mpsph.postprocess import real_particles
+    pts = np.concatenate([np.c_[r.x, r.y] for r in
+                          (real_particles(pa, ('x', 'y')) for pa in arrays)])
+    out = np.empty(len(pts))
+    for i in range(0, len(pts), 512):
+        d2 = ((pts[i:i + 512, None, :] - pts[None, :, :]) ** 2).sum(-1)
+        d2[np.arange(d2.shape[0]), np.arange(i, i + d2.shape[0])] = np.inf
+        out[i:i + 512] = np.sqrt(d2.min(axis=1))
+    return out
+
+
+def study_clustering(a):
+    from pysph.solver.utils import get_files, load
+    from mpsph.cli import run_in_subprocess
+    kernels = {'cubic spline, h = 1.5Δx': ['--kernel', 'CubicSpline', '--hdx', '1.5'],
+               'cubic spline, h = 2Δx': ['--kernel', 'CubicSpline', '--hdx', '2.0'],
+               'quintic spline, h = 1.5Δx': ['--kernel', 'QuinticSpline', '--hdx', '1.5'],
+               'Wendland C4, h = 1.5Δx': ['--kernel', 'WendlandQuintic', '--hdx', '1.5']}
+    rows, hists = [], {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, opts in kernels.items():
+            out = os.path.join(tmp, str(len(rows)))
+            res, proc = run_in_subprocess('static_drop', [
+                '--nx', str(a.nx), '--t-end', str(0.5 * a.t_scale)] + opts, out)
+            if res is None:
+                rows.append({'kernel': name, 'state': 'unstable'})
+                continue
+            last = load(get_files(out)[-1])
+            dx = res['parameters']['radius'] / res['parameters']['nx']
+            d = nearest_distances(list(last['arrays'].values())) / dx
+            hists[name] = d
+            rows.append({'kernel': name, 'state': 'ran', 'nearest_min': float(d.min()),
+                         'nearest_p01': float(np.percentile(d, 1)),
+                         'fraction_below_half_dx': float(np.mean(d < 0.5)),
+                         'laplace_dp_error': res['errors']['laplace_dp']})
+            print(rows[-1], flush=True)
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, 'clustering.json'), 'w') as fh:
+        json.dump(rows, fh, indent=1)
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    bins = np.linspace(0, 1.5, 61)
+    for name, d in hists.items():
+        ax.hist(d, bins=bins, histtype='step', lw=1.5, label=name, density=True)
+    ax.set_xlabel('nearest inter-particle distance / Δx')
+    ax.set_ylabel('probability density')
+    ax.set_title(f'static drop, R/Δx = {a.nx}, t = {0.5 * a.t_scale}')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, 'clustering.png'), dpi=110)
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('study', choices=['map', 'noise', 'clustering'])
+    ap.add_argument('--quick', action='store_true', help='map: 2 ratios, one c0 and dt.')
+    ap.add_argument('--scenes', nargs='*', default=list(SCENES), choices=list(SCENES))
+    ap.add_argument('--ratios', type=int, nargs='*', default=[1, 10], help='noise: ratios.')
+    ap.add_argument('--nx', type=int, default=20, help='noise, clustering: resolution.')
+    ap.add_argument('--t-scale', type=float, default=1.0, help='Multiply every t_end.')
+    ap.add_argument('--out', default='docs/benchmarks/stability')
+    a = ap.parse_args(argv)
+    {'map': study_map, 'noise': study_noise, 'clustering': study_clustering}[a.study](a)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
