@@ -1,12 +1,13 @@
 """Cost per particle-step and peak memory per particle against particle count (2D).
 
 Runs the squircle case (box side 2L: (2N)² particles) for S steps in a fresh process
-per size, serial unless --openmp, without post-processing, and reads the solve time
+per size and, with ``--nx3d``, the 3D static drop (a sphere in a periodic cube of
+side 4R: (4N)³ particles), serial unless --openmp, without post-processing, and reads the solve time
 per step from history.json and the child's peak resident memory (``ru_maxrss``). Writes a JSON table
 and a two-panel chart. Goal of the benchmark issue: flat within 20 % (O(N)) and
 <= 1 kB per particle. Example::
 
-    python benchmarks/scaling.py --nx 50 100 200 400 --steps 20
+    python benchmarks/scaling.py --nx 50 100 200 400 --steps 20 --nx3d 10
 """
 import argparse
 import json
@@ -17,13 +18,14 @@ import sys
 import tempfile
 
 
-def run(nx, steps, openmp, tmp):
-    out = os.path.join(tmp, f'nx{nx}')
+def run(nx, steps, openmp, tmp, dim=2):
+    out = os.path.join(tmp, f'nx{nx}_{dim}d')
+    case, extra = ('squircle', []) if dim == 2 else ('static_drop', ['--dim', '3'])
     # the simulation only (no post-processing), so that the peak memory is the solver's
     script = ('import sys; from mpsph.cli import load_case; '
-              'load_case("squircle")().run(sys.argv[1:])')
+              f'load_case("{case}")().run(sys.argv[1:])')
     cmd = [sys.executable, '-c', script, '--nx', str(nx), '--max-steps', str(steps),
-           '-d', out, '-q'] + (['--openmp'] if openmp else [])
+           '-d', out, '-q'] + extra + (['--openmp'] if openmp else [])
     env = dict(os.environ)
     if not openmp:
         env['OMP_NUM_THREADS'] = '1'
@@ -35,7 +37,7 @@ def run(nx, steps, openmp, tmp):
         res = json.load(f)
     n = sum(res['particles'].values())
     tps = res['wall_time_s'] / res['steps']
-    return {'nx': nx, 'particles': n, 'time_per_step_s': tps,
+    return {'nx': nx, 'dim': dim, 'case': case, 'particles': n, 'time_per_step_s': tps,
             'us_per_particle_step': 1e6 * tps / n,
             # ru_maxrss of children is the max over all children so far: only a
             # growing sequence of sizes gives a per-size peak
@@ -47,16 +49,23 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--nx', type=int, nargs='+', default=[50, 100, 200, 400])
     ap.add_argument('--steps', type=int, default=20)
+    ap.add_argument('--nx3d', type=int, nargs='*', default=[],
+                    help='R/dx of 3D static-drop points (after the 2D sizes).')
     ap.add_argument('--openmp', action='store_true')
     ap.add_argument('--out', default='docs/benchmarks/scaling')
     a = ap.parse_args(argv)
-    rows = []
+    rows, rows3 = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for nx in sorted(a.nx):
             r = run(nx, a.steps, a.openmp, tmp)
             rows.append(r)
             print(f"N = {r['particles']:8d}: {r['us_per_particle_step']:.2f} us/particle-step, "
                   f"peak RSS {r['peak_rss_mb']:.0f} MB", flush=True)
+        for nx in a.nx3d:
+            r = run(nx, a.steps, a.openmp, tmp, dim=3)
+            rows3.append(r)
+            print(f"3D N = {r['particles']:8d}: {r['us_per_particle_step']:.2f} "
+                  f"us/particle-step, peak RSS {r['peak_rss_mb']:.0f} MB", flush=True)
     base = rows[0]['peak_rss_mb']
     for r in rows[1:]:
         # memory per particle from the growth between sizes (interpreter, compiled
@@ -65,20 +74,26 @@ def main(argv=None):
                                    (r['particles'] - rows[0]['particles']))
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, 'scaling.json'), 'w') as f:
-        json.dump({'steps': a.steps, 'openmp': a.openmp, 'rows': rows}, f, indent=1)
+        json.dump({'steps': a.steps, 'openmp': a.openmp, 'rows': rows, 'rows_3d': rows3},
+                  f, indent=1)
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
     n = [r['particles'] for r in rows]
-    ax[0].semilogx(n, [r['us_per_particle_step'] for r in rows], 'o-')
+    ax[0].semilogx(n, [r['us_per_particle_step'] for r in rows], 'o-', label='2D squircle')
+    if rows3:
+        ax[0].semilogx([r['particles'] for r in rows3],
+                       [r['us_per_particle_step'] for r in rows3], 's', label='3D static drop')
+        ax[0].legend()
     ax[0].set_xlabel('particles')
     ax[0].set_ylabel('µs per particle-step')
     ax[0].set_ylim(bottom=0)
     ax[1].loglog(n, [r['peak_rss_mb'] for r in rows], 'o-')
     ax[1].set_xlabel('particles')
     ax[1].set_ylabel('peak RSS [MB]')
-    fig.suptitle('squircle (2D), ' + ('OpenMP' if a.openmp else 'one core'))
+    fig.suptitle('cost and memory against particle count, ' +
+                 ('OpenMP' if a.openmp else 'one core'))
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, 'scaling.png'), dpi=110)
 

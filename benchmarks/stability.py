@@ -38,6 +38,7 @@ import math
 import os
 import sys
 import tempfile
+import time
 
 import numpy as np
 
@@ -48,8 +49,8 @@ MACH = [10, 20, 40]
 DT_FACTORS = [0.5, 1.0, 1.5]
 SCENES = {
     # case, fixed options, t_end
-    'static_drop': ('static_drop', ['--nx', '8'], 0.05),
-    'tank': ('hydrostatic_tank', ['--nx', '10'], 1.0),
+    'static_drop': ('static_drop', ['--nx', '6'], 0.05),
+    'tank': ('hydrostatic_tank', ['--nx', '10'], 0.5),
 }
 MIXING_LIMIT = 0.01
 
@@ -66,8 +67,8 @@ def classify(res, proc):
     """('stable' | 'mixing' | 'unstable', details) of one run."""
     if res is None:
         why = (proc.stderr.strip().splitlines() or ['failed'])[-1]
-        if proc.returncode != 3:
-            raise RuntimeError(f'run failed for another reason than a blow-up: {why}')
+        if proc.returncode != 3:     # not mpsph's blow-up guard: a crash inside PySPH
+            why = f'exit code {proc.returncode}: {why}'
         return 'unstable', {'why': why}
     m = res['metrics']
     umax = max(m.get('velocity', m.get('capillary_number', [0.0])))
@@ -88,24 +89,41 @@ def classify(res, proc):
 def study_map(a):
     from mpsph.cli import run_in_subprocess
     ratios, machs, dts = (RATIOS, MACH, DT_FACTORS) if not a.quick else ([1, 1000], [10], [1.0])
+    os.makedirs(a.out, exist_ok=True)
+    path = os.path.join(a.out, 'stability_map.json')
+    key = ('scene', 'method', 'density_ratio', 'mach', 'dt_factor')
+    done = {}
+    if a.resume and os.path.exists(path):
+        with open(path) as fh:
+            done = {tuple(r[k] for k in key): r for r in json.load(fh)['rows']}
     rows = []
+
+    def save():
+        with open(path, 'w') as fh:
+            json.dump({'t_end': {s: SCENES[s][2] * a.t_scale for s in a.scenes},
+                       'options': {s: SCENES[s][1] for s in a.scenes},
+                       'mixing_limit': MIXING_LIMIT, 'rows': rows}, fh, indent=1)
+
     with tempfile.TemporaryDirectory() as tmp:
         for scene in a.scenes:
             case, fixed, t_end = SCENES[scene]
             for method, r, mach, f in itertools.product(METHODS, ratios, machs, dts):
+                if (scene, method, r, mach, f) in done:
+                    rows.append(done[(scene, method, r, mach, f)])
+                    continue
                 opts = fixed + METHODS[method] + scene_options(scene, r, mach, f) + [
                     '--t-end', str(t_end * a.t_scale)]
                 out = os.path.join(tmp, f'{scene}_{method}_{r}_{mach}_{f}')
+                t0 = time.perf_counter()
                 res, proc = run_in_subprocess(case, opts, out)
                 state, d = classify(res, proc)
                 rows.append(dict(scene=scene, method=method, density_ratio=r, mach=mach,
-                                 dt_factor=f, state=state, **d))
+                                 dt_factor=f, state=state,
+                                 wall_s=round(time.perf_counter() - t0, 1), **d))
+                save()
                 print(f'{scene:11s} {method:10s} ratio {r:5d} c0/U {mach:3d} dt x{f:<4} '
                       f'{state:9s} {d}', flush=True)
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, 'stability_map.json'), 'w') as fh:
-        json.dump({'t_end': {s: SCENES[s][2] * a.t_scale for s in a.scenes},
-                   'mixing_limit': MIXING_LIMIT, 'rows': rows}, fh, indent=1)
+    save()
     chart_map(rows, a.scenes, ratios, machs, dts, os.path.join(a.out, 'stability_map.png'))
     return rows
 
@@ -234,6 +252,8 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('study', choices=['map', 'noise', 'clustering'])
     ap.add_argument('--quick', action='store_true', help='map: 2 ratios, one c0 and dt.')
+    ap.add_argument('--resume', action='store_true',
+                    help='map: keep the points already in the output JSON.')
     ap.add_argument('--scenes', nargs='*', default=list(SCENES), choices=list(SCENES))
     ap.add_argument('--ratios', type=int, nargs='*', default=[1, 10], help='noise: ratios.')
     ap.add_argument('--nx', type=int, default=20, help='noise, clustering: resolution.')

@@ -121,9 +121,10 @@ class HydrostaticTank(PeriodicChannelCase):
             if pa.gpu is not None:
                 pa.gpu.pull('y', 'tag')
         h = heavy.h[0]
-        wrong = (np.sum(heavy.y[heavy.tag == 0] > self.a + 2 * h) +
-                 np.sum(light.y[light.tag == 0] < self.a - 2 * h))
-        total = np.sum(heavy.tag == 0) + np.sum(light.tag == 0)
+        wrong, total = self.global_sum([
+            np.sum(heavy.y[heavy.tag == 0] > self.a + 2 * h) +
+            np.sum(light.y[light.tag == 0] < self.a - 2 * h),
+            np.sum(heavy.tag == 0) + np.sum(light.tag == 0)])
         return float(wrong / total)
 
     def evaluate(self, run, last):

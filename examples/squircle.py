@@ -49,7 +49,7 @@ class Squircle(PeriodicDropCase):
     def geometry_parameters(self):
         return {'side': self.side, 'box': self.L}
 
-    def inside(self, x, y):
+    def inside(self, x, y, z):
         lo, hi = 0.5 * (self.L - self.side), 0.5 * (self.L + self.side)
         return (x > lo) & (x < hi) & (y > lo) & (y < hi)
 
@@ -58,7 +58,8 @@ class Squircle(PeriodicDropCase):
         R_eq, S_eq = squircle_equilibrium(p['side'])
         L = p.get('box', 2 * p['side'])
         arrays = [last['arrays']['drop'], last['arrays']['matrix']]
-        shape = contour_circle(arrays, 'color', L, p['side'] / p['nx'])
+        shape = contour_circle(arrays, 'color', L, p['side'] / p['nx'],
+                               periodic=not p.get('walls', False))
         X, Y, C, closed, centre = (shape.pop(k) for k in ('X', 'Y', 'C', 'closed', 'centre'))
         hist = run['history']
         S_sph = hist[-1]['S']
@@ -94,15 +95,15 @@ class Squircle(PeriodicDropCase):
         self.save_figure(fig)
 
 
-def contour_circle(arrays, prop, L, dx):
-    """The c = 0.5 contour of ``prop`` in the periodic box [0, L]²: radius and length.
+def contour_circle(arrays, prop, L, dx, periodic=True):
+    """The c = 0.5 contour of ``prop`` in the box [0, L]² (periodic or not): radius, length.
 
     Grid of 4 points per particle spacing (at most 1024²). Returns the mean
     distance of the contour from its centroid, the equal-area radius, the
     spread (max − min)/mean, the contour length, and the grid/contour for plots.
     """
     ngrid = min(1024, max(64, 4 * int(round(L / dx))))
-    X, Y, C = grid_field(arrays, prop, (0, L), (0, L), ngrid, periodic=True)
+    X, Y, C = grid_field(arrays, prop, (0, L), (0, L), ngrid, periodic=periodic)
     lines = contour_lines(X, Y, C, 0.5)
     closed = max(lines, key=len)
     area, centre = polygon_area_centroid(closed)

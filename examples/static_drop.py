@@ -2,7 +2,7 @@
 
 A drop of radius R at rest in a periodic square box of side 4R, surface
 tension σ, no gravity. The exact steady state is u = 0 with the Laplace jump
-Δp = σ/R (2D). Metrics: Δp from the particles (mean pressure inside r < R − 3h
+Δp = σ/R (2D; ``--dim 3``: a sphere in a periodic cube, Δp = 2σ/R). Metrics: Δp from the particles (mean pressure inside r < R − 3h
 minus mean outside r > R + 3h) against σ/R, and the spurious-current capillary
 number Ca = max|u| μ/σ over time.
 
@@ -25,6 +25,7 @@ class StaticDrop(PeriodicDropCase):
     nx_default = 20
     nx_help = 'particles per drop radius, R/dx'
     nx_range = (4, 400)
+    dims = (2, 3)
 
     def add_geometry_options(self, group):
         group.add_argument('--radius', type=float, default=0.25, help='Drop radius R.')
@@ -37,8 +38,11 @@ class StaticDrop(PeriodicDropCase):
     def geometry_parameters(self):
         return {'radius': self.R}
 
-    def inside(self, x, y):
-        return np.hypot(x - self.L / 2, y - self.L / 2) < self.R
+    def centre(self):
+        return (self.L / 2,) * 2 + ((self.L / 2,) if self.dim == 3 else (0.0,))
+
+    def inside(self, x, y, z):
+        return distance(x, y, z, self.centre()) < self.R
 
     def add_case_options(self, group):
         super().add_case_options(group)
@@ -51,7 +55,7 @@ class StaticDrop(PeriodicDropCase):
         if not self.options.preset_laplace:
             return None
         # the drop's pressure exceeds the matrix's rest pressure by σ/R
-        dp = laplace_pressure_jump(self.sigma, self.R, 2)
+        dp = laplace_pressure_jump(self.sigma, self.R, self.dim)
         theta = self.scheme.lattice_theta()
         pm = self.scheme.phase('matrix')
         p_matrix = pm.rho0 * pm.c0 ** 2 / pm.gamma * (theta ** pm.gamma - 1.0)
@@ -61,17 +65,18 @@ class StaticDrop(PeriodicDropCase):
         d, m = self._history_arrays()
         for pa in (d, m):
             if pa.gpu is not None:
-                pa.gpu.pull('x', 'y', 'p', 'tag')
-        c = self.L / 2
-        return {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R),
-                'mixing': mixing_fraction(d, m, c, self.R)}
+                pa.gpu.pull('x', 'y', 'z', 'p', 'tag')
+        c = self.centre()
+        return {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R, self.global_sum),
+                'mixing': mixing_fraction(d, m, c, self.R, self.global_sum)}
 
     def evaluate(self, run, last):
         hist = run['history']
         p = run['parameters']
         R, sigma, mu = p['radius'], p['sigma'], p['mu']
+        dim = p.get('dim', 2)
         arrays = last['arrays']
-        c = 2 * R
+        c = (2 * R, 2 * R, 2 * R if dim == 3 else 0.0)
         d = arrays['drop']
         m = arrays['matrix']
         # Time average over the second half of the run: the WCSPH start excites a
@@ -79,7 +84,7 @@ class StaticDrop(PeriodicDropCase):
         t_end = hist[-1]['t']
         dps = [rec['laplace_dp'] for rec in hist if rec['t'] >= 0.5 * t_end]
         dp = float(np.mean(dps))
-        dp_exact = laplace_pressure_jump(sigma, R, 2)
+        dp_exact = laplace_pressure_jump(sigma, R, dim)
         ca = [rec['umax'] * mu / sigma for rec in hist]
         metrics = {'laplace_dp': dp, 'laplace_dp_std': float(np.std(dps)),
                    'mixing_max': max(rec['mixing'] for rec in hist),
@@ -102,12 +107,12 @@ class StaticDrop(PeriodicDropCase):
     def _plot(self, hist, ca, d, m, c):
         fig, ax = subplots(1, 2, figsize=(10, 4))
         for pa in (d, m):
-            r = np.hypot(pa.x - c, pa.y - c)
+            r = distance(pa.x, pa.y, pa.z, c)
             ax[0].plot(r, pa.p, '.', ms=2, label=pa.name)
         ax[0].axhline(0, color='k', lw=0.5)
         ax[0].set_xlabel('r')
         ax[0].set_ylabel('p')
-        ax[0].set_title('pressure; exact jump σ/R at r = R')
+        ax[0].set_title('pressure; exact jump (d − 1)σ/R at r = R')
         ax[0].legend()
         ax[1].semilogy([h['t'] for h in hist], np.maximum(ca, 1e-16))
         ax[1].set_xlabel('t')
@@ -115,27 +120,34 @@ class StaticDrop(PeriodicDropCase):
         self.save_figure(fig)
 
 
-def laplace_jump_from_particles(drop, matrix, centre, R):
-    """Mean pressure inside r < R - 3h minus mean outside r > R + 3h (real particles)."""
+def distance(x, y, z, centre):
+    return np.sqrt((x - centre[0]) ** 2 + (y - centre[1]) ** 2 + (z - centre[2]) ** 2)
+
+
+def laplace_jump_from_particles(drop, matrix, centre, R, total=np.asarray):
+    """Mean pressure inside r < R - 3h minus mean outside r > R + 3h (real particles);
+    ``centre`` is (x, y, z), z = 0 in 2D; ``total`` sums over MPI ranks."""
     h = drop.h[0]
-    out = []
+    sums = []
     for pa, sel in ((drop, lambda r: r < R - 3 * h), (matrix, lambda r: r > R + 3 * h)):
         real = pa.tag == 0
-        r = np.hypot(pa.x[real] - centre, pa.y[real] - centre)
-        out.append(float(np.mean(pa.p[real][sel(r)])))
-    return out[0] - out[1]
+        r = distance(pa.x[real], pa.y[real], pa.z[real], centre)
+        p = pa.p[real][sel(r)]
+        sums += [p.sum(), p.size]
+    s = total(sums)
+    return float(s[0] / s[1] - s[2] / s[3])
 
 
-def mixing_fraction(drop, matrix, centre, R):
+def mixing_fraction(drop, matrix, centre, R, total=np.asarray):
     """Fraction of the real particles more than 2h on the wrong side of r = R."""
     h = drop.h[0]
-    wrong, total = 0, 0
+    counts = []
     for pa, bad in ((drop, lambda r: r > R + 2 * h), (matrix, lambda r: r < R - 2 * h)):
         real = pa.tag == 0
-        r = np.hypot(pa.x[real] - centre, pa.y[real] - centre)
-        wrong += int(np.count_nonzero(bad(r)))
-        total += int(np.count_nonzero(real))
-    return wrong / total
+        r = distance(pa.x[real], pa.y[real], pa.z[real], centre)
+        counts += [np.count_nonzero(bad(r)), np.count_nonzero(real)]
+    wrong_drop, n_drop, wrong_matrix, n_matrix = total(counts)
+    return float((wrong_drop + wrong_matrix) / (n_drop + n_matrix))
 
 
 App = StaticDrop

@@ -7,7 +7,7 @@ import time
 import numpy as np
 from pysph.solver.application import Application
 
-from mpsph.validate import ParameterError, check_positive, check_range
+from mpsph.validate import ParameterError, check_positive, check_range, check_choice
 
 
 class BlowUpError(RuntimeError):
@@ -86,6 +86,32 @@ class MpsphCase(Application):
         step = solver.count + 1
         if step % self.history_every == 0:
             self.record_history(solver, step)
+        elif self._host_arrays:
+            # A diverging state can crash PySPH (NNPS overflow, segmentation fault)
+            # within a few steps: on the CPU the check costs ~1 % of a step.
+            why = self._diverged()
+            if why:
+                self._blow_up(solver, why)
+
+    # -- MPI: every rank holds its own particles; these make the numbers global
+    @property
+    def parallel(self):
+        return getattr(self, 'num_procs', 1) > 1
+
+    def global_sum(self, values):
+        """Element-wise sum of ``values`` over the MPI ranks (an array)."""
+        values = np.asarray(values, dtype=float)
+        return self.comm.allreduce(values) if self.parallel else values
+
+    def global_max(self, value):
+        if not self.parallel:
+            return value
+        from mpi4py import MPI
+        return self.comm.allreduce(value, op=MPI.MAX)
+
+    @property
+    def _host_arrays(self):
+        return all(pa.gpu is None for pa in self._history_arrays())
 
     def record_history(self, solver, step):
         why = self._diverged()
@@ -106,7 +132,10 @@ class MpsphCase(Application):
             mom += [np.sum(m * u), np.sum(m * v), np.sum(m * w)]
             mabs += float(np.sum(m * speed))
             if 'S' in pa.constants:
-                S += float(pa.S[0])
+                S += float(pa.S[0])          # InterfaceLength reduces it over the ranks
+        umax = self.global_max(umax)
+        sums = self.global_sum(np.r_[mom, mabs])
+        mom, mabs = sums[:3], float(sums[3])
         rec.update(umax=umax, momentum=mom.tolist(), momentum_abs=mabs, S=S)
         rec.update(self.extra_history(solver))
         self.history.append(rec)
@@ -115,7 +144,14 @@ class MpsphCase(Application):
         return {}
 
     def _diverged(self):
-        """Why the particle state has diverged (the history check's criteria), or None."""
+        """Why the particle state has diverged (the history check's criteria), or None;
+        collective in MPI runs (every rank gets the same answer)."""
+        why = self._diverged_here()
+        if self.parallel:
+            why = next((w for w in self.comm.allgather(why) if w), None)
+        return why
+
+    def _diverged_here(self):
         cmax = max(p.c0 for p in self.scheme.phases)
         for pa in self._history_arrays():
             if pa.gpu is not None:
@@ -138,8 +174,8 @@ class MpsphCase(Application):
                        if f.endswith(('.hdf5', '.npz')))
         last = files[-1] if files else 'none'
         raise BlowUpError(
-            f"mpsph: {self.case_name} blew up at t = {solver.t:.6g} "
-            f"(step {solver.count}): {why}. Last good output: "
+            f"mpsph: {self.case_name} blew up in step {solver.count + 1} "
+            f"(t = {solver.t + solver.dt:.6g}): {why}. Last good output: "
             f"{os.path.join(self.output_dir, last)}")
 
     def setup(self, argv=None):
@@ -165,12 +201,15 @@ class MpsphCase(Application):
         self._save_history()
 
     def _save_history(self):
+        counts = self.global_sum([np.sum(pa.tag == 0) for pa in self.particles])
+        if getattr(self, 'rank', 0) != 0:
+            return
         info = {'history': self.history, 'steps': int(self.solver.count),
                 'wall_time_s': getattr(self, 'wall_time', None),
                 'dt': float(self.solver.dt),
                 'backend': backend_name(),
-                'particles': {pa.name: int(np.sum(pa.tag == 0))
-                              for pa in self.particles},
+                'ranks': getattr(self, 'num_procs', 1),
+                'particles': {pa.name: int(n) for pa, n in zip(self.particles, counts)},
                 'parameters': self.case_parameters()}
         with open(os.path.join(self.output_dir, 'history.json'), 'w') as f:
             json.dump(info, f)
@@ -187,15 +226,15 @@ class MpsphCase(Application):
         raise NotImplementedError
 
     def post_process(self, info_fname):
-        from pysph.solver.utils import load
         self.read_info(info_fname)
         with open(os.path.join(self.output_dir, 'history.json')) as f:
             run = json.load(f)
-        if not self.output_files:
+        from mpsph.postprocess import load_last
+        last = load_last(self.output_files)
+        if last is None:
             print(f'{self.case_name}: no output files in {self.output_dir} '
                   '(--disable-output?), so no results.json: the errors need the final state.')
             return None
-        last = load(self.output_files[-1])
         metrics, reference, errors = self.evaluate(run, last)
         results = {
             'case': self.case_name,
@@ -206,6 +245,7 @@ class MpsphCase(Application):
             'time_per_step_s': (run['wall_time_s'] / max(run['steps'], 1)
                                 if run['wall_time_s'] else None),
             'backend': run['backend'],
+            'ranks': run.get('ranks', 1),
             'metrics': metrics,
             'reference': reference,
             'errors': errors,
@@ -224,13 +264,18 @@ class PeriodicDropCase(MpsphCase):
     ('drop', 'matrix'), the periodic domain and the lattice. A subclass sets
     ``self.L`` (box side), ``self.dx`` and ``self.R_ref`` (the length in the
     capillary velocity sqrt(σ/(ρ R_ref)) that sets c0) in ``consume_geometry``
-    and says which lattice points are in the drop with ``inside(x, y)``.
+    and says which lattice points are in the drop with ``inside(x, y, z)``.
+    ``dims`` lists the dimensions its post-processing supports (``--dim``).
     """
 
     t_end_default = 0.5
     mu_default = 0.05
+    dims = (2,)
 
     def add_case_options(self, group):
+        if len(self.dims) > 1:
+            group.add_argument('--dim', type=int, default=2,
+                               help=f'Dimension, one of {self.dims} (3D: a periodic cube).')
         self.add_geometry_options(group)
         group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
         group.add_argument('--rho', type=float, default=1.0, help='Drop density.')
@@ -247,6 +292,10 @@ class PeriodicDropCase(MpsphCase):
                                 '(Colagrossi & Landrini 2003) at a smaller time step.')
         group.add_argument('--t-end', type=float, default=self.t_end_default, dest='t_end',
                            help='End time.')
+        group.add_argument('--walls', action='store_true', default=False,
+                           help='A closed box of dummy walls instead of the periodic box '
+                                '(MPI runs need it: PySPH\'s parallel manager makes no '
+                                'periodic ghosts).')
 
     def add_geometry_options(self, group):
         pass
@@ -261,20 +310,27 @@ class PeriodicDropCase(MpsphCase):
         self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
         self.c_ratio = check_range('c_ratio', o.c_ratio, lo=0.1, hi=100.0)
         self.t_end = check_positive('t_end', o.t_end)
+        self.dim = check_choice('dim', getattr(o, 'dim', 2), self.dims)
+        self.walls = bool(o.walls)
+        if self.parallel and not self.walls:
+            raise ParameterError(
+                f"mpsph: {self.case_name} is periodic, and PySPH's MPI parallel manager "
+                "makes no periodic ghosts (pysph/parallel/parallel_manager.pyx); run it "
+                "with --walls on several ranks, or serially/on a GPU without")
         self.consume_geometry()
         self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R_ref))
 
     def consume_geometry(self):
         raise NotImplementedError
 
-    def inside(self, x, y):
+    def inside(self, x, y, z):
         raise NotImplementedError
 
     def geometry_parameters(self):
         return {}
 
     def case_parameters(self):
-        return dict(nx=self.nx, sigma=self.sigma, rho=self.rho, mu=self.mu,
+        return dict(nx=self.nx, dim=self.dim, walls=self.walls, sigma=self.sigma, rho=self.rho, mu=self.mu,
                     density_ratio=self.ratio, viscosity_ratio=self.mu_ratio,
                     c0=self.c0, c_ratio=self.c_ratio, t_end=self.t_end,
                     density=self.scheme.density, kernel=self.scheme.kernel,
@@ -290,24 +346,40 @@ class PeriodicDropCase(MpsphCase):
         phases = [Phase('drop', self.rho, self.mu, self.c0),
                   Phase('matrix', self.rho / self.ratio, self.mu / self.mu_ratio,
                         self.c0 * self.c_ratio)]
-        self.scheme.configure(phases=phases, dx=self.dx,
+        self.scheme.configure(phases=phases, dx=self.dx, dim=self.dim,
+                              walls=['wall'] if self.walls else [],
                               sigma={('drop', 'matrix'): self.sigma},
                               tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_domain(self):
+        if self.walls:
+            return None
         from mpsph.domain import domain_manager
+        three = self.dim == 3
         return domain_manager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
-                              periodic_in_x=True, periodic_in_y=True)
+                              zmin=0, zmax=self.L if three else 0,
+                              periodic_in_x=True, periodic_in_y=True, periodic_in_z=three)
 
     def create_particles(self):
         dx = self.dx
-        x, y = np.mgrid[dx / 2:self.L:dx, dx / 2:self.L:dx]
-        x, y = x.ravel(), y.ravel()
-        mask = self.inside(x, y)
-        return [self.scheme.make_phase_array('drop', x=x[mask], y=y[mask],
-                                             rho=self.drop_density()),
-                self.scheme.make_phase_array('matrix', x=x[~mask], y=y[~mask])]
+        # with walls: the lattice continues outside [0, L]^d for the kernel support
+        layers = int(math.ceil(3 * self.scheme.hdx)) + 1 if self.walls else 0
+        ax = np.arange(dx / 2 - layers * dx, self.L + layers * dx, dx)
+        coords = [c.ravel() for c in np.meshgrid(*([ax] * self.dim), indexing='ij')]
+        box = np.all([(c > 0) & (c < self.L) for c in coords], axis=0)
+        if self.dim == 2:
+            coords.append(np.zeros_like(coords[0]))
+        mask = self.inside(*coords) & box
+        xyz = dict(zip('xyz', coords))
+        arrays = [self.scheme.make_phase_array('drop', rho=self.drop_density(),
+                                               **{k: v[mask] for k, v in xyz.items()}),
+                  self.scheme.make_phase_array('matrix',
+                                               **{k: v[box & ~mask] for k, v in xyz.items()})]
+        if self.walls:
+            arrays.append(self.scheme.make_wall_array(
+                'wall', **{k: v[~box] for k, v in xyz.items()}))
+        return arrays
 
     def drop_density(self):
         """Initial drop density (None: the phase's ρ0)."""
@@ -322,6 +394,11 @@ class PeriodicChannelCase(MpsphCase):
     """
 
     def create_domain(self):
+        if self.parallel:
+            raise ParameterError(
+                f"mpsph: {self.case_name} is periodic in x, and PySPH's MPI parallel "
+                "manager makes no periodic ghosts (pysph/parallel/parallel_manager.pyx): "
+                "run it serially or on a GPU")
         from mpsph.domain import domain_manager
         return domain_manager(xmin=0, xmax=self.width, periodic_in_x=True)
 

@@ -64,11 +64,12 @@ def test_gpu_backends_script_runs_and_agrees(tmp_path):
 def test_scaling_script_runs(tmp_path):
     script = os.path.join(ROOT, 'benchmarks', 'scaling.py')
     proc = subprocess.run([sys.executable, script, '--nx', '6', '8', '--steps', '2',
-                           '--out', str(tmp_path)], capture_output=True, text=True,
-                          cwd=str(tmp_path))
+                           '--nx3d', '4', '--out', str(tmp_path)], capture_output=True,
+                          text=True, cwd=str(tmp_path))
     assert proc.returncode == 0, proc.stderr[-2000:]
-    rows = json.load(open(tmp_path / 'scaling.json'))['rows']
-    assert [r['particles'] for r in rows] == [144, 256]
+    res = json.load(open(tmp_path / 'scaling.json'))
+    assert [r['particles'] for r in res['rows']] == [144, 256]
+    assert [r['particles'] for r in res['rows_3d']] == [16 ** 3]
     assert (tmp_path / 'scaling.png').exists()
 
 

@@ -90,7 +90,7 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3, proc.stderr[-2000:]
     msg = proc.stderr.strip().splitlines()[-1]
-    assert 'blew up at t =' in msg and 'Last good output' in msg
+    assert 'blew up in step' in msg and 'Last good output' in msg
     last = msg.split('Last good output: ')[1]
     assert os.path.exists(last)
     from pysph.solver.utils import load
@@ -118,5 +118,5 @@ def test_static_drop_preset_laplace_starts_at_the_jump(tmp_path):
     run_cli('static_drop', ['--nx', '10', '--max-steps', '1', '--preset-laplace'], tmp_path)
     files = sorted(f for f in os.listdir(tmp_path) if f.endswith('.hdf5'))
     arrays = load(str(tmp_path / files[-1]))['arrays']      # after one step
-    dp = laplace_jump_from_particles(arrays['drop'], arrays['matrix'], 0.5, 0.25)
+    dp = laplace_jump_from_particles(arrays['drop'], arrays['matrix'], (0.5, 0.5, 0.0), 0.25)
     assert abs(dp / 4.0 - 1.0) < 0.02, dp
