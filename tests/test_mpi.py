@@ -94,3 +94,16 @@ def test_periodic_case_on_two_ranks_says_why(tmp_path):
     proc = run('static_drop', ['--nx', '6', '--max-steps', '2'], tmp_path, ranks=2)
     assert proc.returncode != 0
     assert 'makes no periodic ghosts' in proc.stderr and '--walls' in proc.stderr
+
+
+def test_mpi_scaling_script_runs(tmp_path):
+    script = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                          'benchmarks', 'mpi_scaling.py')
+    proc = subprocess.run([sys.executable, script, '--nx', '6', '--steps', '2',
+                           '--out', str(tmp_path)], capture_output=True, text=True,
+                          env=dict(os.environ, OMP_NUM_THREADS='1'), timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    rows = json.load(open(tmp_path / 'mpi_scaling.json'))['rows']
+    assert [r['ranks'] for r in rows] == [1, 2]
+    assert rows[1]['particles'] == rows[0]['particles']
+    assert all(n > 0 for n in rows[1]['remote_particles_per_rank'])
