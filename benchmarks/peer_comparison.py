@@ -200,11 +200,23 @@ def main(argv=None):
                   f"{ours['ms_per_step'] / fastest['ms_per_step']:.3f}")
     os.makedirs(a.out, exist_ok=True)
     tag = f"threads{a.threads}{'_omp' if a.openmp else ''}"
-    with open(os.path.join(a.out, f'peer_comparison_{tag}.json'), 'w') as f:
+    path = os.path.join(a.out, f'peer_comparison_{tag}.json')
+    if os.path.exists(path):
+        # a cost-only rerun keeps the accuracy fields of an earlier --accuracy run
+        with open(path) as f:
+            old = {f"{r['scene']}/{r['method']}": r for r in json.load(f)['rows']}
+        for k, row in rows.items():
+            rows[k] = dict(old.get(k, {}), **row)
+    for row in rows.values():
+        if 'steps_to_t_end' in row and 'ms_per_step' in row:
+            # cost to t_end at the quiet-machine step cost (the accuracy runs' own
+            # timer is disturbed by whatever else runs)
+            row['cost_to_t_end_s'] = row['steps_to_t_end'] * row['ms_per_step'] / 1e3
+    with open(path, 'w') as f:
         json.dump({'steps': a.steps, 'repeat': a.repeat, 'threads': a.threads,
                    'openmp': a.openmp, 'particles': PARTICLES, 'mu': MU, 'sigma': SIGMA,
                    'c0': C0, 'rows': list(rows.values())}, f, indent=1)
-    if a.accuracy:
+    if any('errors' in r for r in rows.values()):
         chart(rows, a.scenes, os.path.join(a.out, f'peer_comparison_{tag}.png'))
 
 
@@ -221,10 +233,10 @@ def chart(rows, scenes, path):
             if row['scene'] != sc or k not in row.get('errors', {}):
                 continue
             mark = 'r*' if row['method'] == 'mpsph' else 'o'
-            ax.loglog(row['seconds_to_t_end'], max(row['errors'][k], 1e-16), mark, ms=10)
-            ax.annotate(row['method'], (row['seconds_to_t_end'], max(row['errors'][k], 1e-16)),
+            ax.loglog(row['cost_to_t_end_s'], max(row['errors'][k], 1e-16), mark, ms=10)
+            ax.annotate(row['method'], (row['cost_to_t_end_s'], max(row['errors'][k], 1e-16)),
                         fontsize=8, xytext=(4, 4), textcoords='offset points')
-        ax.set_xlabel(f'CPU seconds to t_end ({sc})')
+        ax.set_xlabel(f'steps to t_end × s/step, one core ({sc})')
         ax.set_ylabel(k.replace('_', ' ') + (' (relative error)' if k != 'capillary_number'
                                              else ' (late max)'))
         ax.grid(True, which='both', alpha=0.3)

@@ -66,6 +66,8 @@ class HydrostaticTank(PeriodicChannelCase):
                            help='c0 of the heavy fluid / sqrt(gH).')
         group.add_argument('--t-end', type=float, default=2.0, dest='t_end',
                            help='End time (units of sqrt(H/g)).')
+        group.add_argument('--closed', action='store_true', default=False,
+                           help='Side walls instead of periodicity in x (MPI runs need it).')
 
     def consume_case_options(self):
         o = self.options
@@ -77,6 +79,7 @@ class HydrostaticTank(PeriodicChannelCase):
         self.mu_ratio = check_range('viscosity_ratio', o.viscosity_ratio, lo=1e-3, hi=1e4)
         self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
         self.t_end = check_positive('t_end', o.t_end)
+        self.closed = bool(o.closed)
         self.dx = self.H / self.nx
         self.a = 0.5 * self.H
         self.width = 12 * self.dx
@@ -87,7 +90,7 @@ class HydrostaticTank(PeriodicChannelCase):
                     density_ratio=self.ratio, mu1=self.mu1, viscosity_ratio=self.mu_ratio,
                     c0=self.c0, t_end=self.t_end, density=self.scheme.density,
                     pressure=self.scheme.pressure, p_b=self.scheme.p_b,
-                    kernel=self.scheme.kernel, hdx=self.scheme.hdx)
+                    kernel=self.scheme.kernel, hdx=self.scheme.hdx, closed=self.closed)
 
     def create_scheme(self):
         return ThetaWCSPHScheme([Phase('heavy', 1, 1, 1), Phase('light', 1, 1, 1)],

@@ -390,28 +390,36 @@ class PeriodicChannelCase(MpsphCase):
     """A channel 0 ≤ y ≤ H between dummy walls, periodic in x over ``self.width``.
 
     Shared by the channel cases; a subclass sets ``self.H``, ``self.dx`` and
-    ``self.width`` and builds its phases from :meth:`channel_lattice`.
+    ``self.width`` and builds its phases from :meth:`channel_lattice`. With
+    ``self.closed`` (a subclass option) side walls close the box instead of the
+    periodicity: PySPH's MPI parallel manager makes no periodic ghosts.
     """
+    closed = False
 
     def create_domain(self):
+        if self.closed:
+            return None
         if self.parallel:
             raise ParameterError(
                 f"mpsph: {self.case_name} is periodic in x, and PySPH's MPI parallel "
                 "manager makes no periodic ghosts (pysph/parallel/parallel_manager.pyx): "
-                "run it serially or on a GPU")
+                "run it serially or on a GPU" +
+                (", or with --closed" if 'closed' in vars(self.options) else ""))
         from mpsph.domain import domain_manager
         return domain_manager(xmin=0, xmax=self.width, periodic_in_x=True)
 
     def channel_lattice(self):
         """Fluid lattice (x, y) and wall lattice (xw, yw): enough wall layers for
-        the kernel support below y = 0 and above y = H."""
+        the kernel support below y = 0 and above y = H (and beside x = 0 and x =
+        width when closed)."""
         dx = self.dx
         layers = int(math.ceil(3 * self.scheme.hdx)) + 1
-        x, y = np.mgrid[dx / 2:self.width:dx, dx / 2:self.H:dx]
-        xw, yw = np.mgrid[dx / 2:self.width:dx, -(layers - 0.5) * dx:0:dx]
-        xw, yw = xw.ravel(), yw.ravel()
-        return (x.ravel(), y.ravel(), np.concatenate([xw, xw]),
-                np.concatenate([yw, self.H - yw]))
+        side = layers if self.closed else 0
+        x, y = np.mgrid[dx / 2 - side * dx:self.width + side * dx:dx,
+                        dx / 2 - layers * dx:self.H + layers * dx:dx]
+        x, y = x.ravel(), y.ravel()
+        fluid = (y > 0) & (y < self.H) & (x > 0) & (x < self.width)
+        return x[fluid], y[fluid], x[~fluid], y[~fluid]
 
 
 __all__ = ['MpsphCase', 'PeriodicDropCase', 'PeriodicChannelCase', 'BlowUpError', 'ParameterError',

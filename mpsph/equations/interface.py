@@ -20,14 +20,19 @@ from pysph.base.reduce_array import (dummy_reduce_array, mpi_reduce_array,
                                      serial_reduce_array)
 from pysph.sph.equation import Equation
 
-# ``reduce`` runs as Python on the GPU backends: pick the reduction PySPH's
-# generated Cython would pick (MPI only when running on several ranks).
-try:
-    from mpi4py import MPI
-    parallel_reduce_array = (mpi_reduce_array if MPI.COMM_WORLD.Get_size() > 1
-                             else dummy_reduce_array)
-except ImportError:
-    parallel_reduce_array = dummy_reduce_array
+
+def parallel_reduce_array(array, op='sum'):
+    """The reduction PySPH's generated Cython would pick, for ``reduce`` run as Python
+    (GPU backends): over the MPI ranks only in a run on several of them. Decided at
+    call time: PySPH initialises MPI itself (mpi4py's auto-initialisation is off), so
+    the communicator must not be touched at import."""
+    try:
+        from mpi4py import MPI
+    except ImportError:
+        return dummy_reduce_array(array, op)
+    if MPI.Is_initialized() and MPI.COMM_WORLD.Get_size() > 1:
+        return mpi_reduce_array(array, op)
+    return dummy_reduce_array(array, op)
 
 
 class ColorGradientNumberDensity(Equation):
