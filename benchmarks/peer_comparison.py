@@ -25,10 +25,14 @@ h, time step and integrator. Two phases:
 * accuracy (``--accuracy``): every run to its t_end; the errors, the steps
   taken and the wall time to reach t_end (mpsph and PySPH choose their own dt).
 
-Writes ``peer_comparison[_TAG].json`` and, with ``--accuracy``, a chart of error
-against cost per scene. Usage::
+``--mpsph-refine 1 1.5 2`` adds mpsph at finer lattices (1.5 × 1.5 and 2 × 2
+as many particles per unit length), so that the charts show what mpsph costs
+where its error matches a peer's. Writes ``peer_comparison_TAG.json`` and, with
+errors, a chart of error against cost per scene (cost to t_end = steps × the
+cost runs' s/step). A cost-only rerun keeps the errors already in the JSON.
+Usage::
 
-    python benchmarks/peer_comparison.py --steps 200 --repeat 3 --accuracy
+    python benchmarks/peer_comparison.py --steps 200 --repeat 3 --accuracy --mpsph-refine 1 1.5 2
 """
 import argparse
 import glob
@@ -51,8 +55,23 @@ SCENES = {
 PARTICLES = 6400
 
 
-def mpsph_cmd(scene, t_end):
+def refinement(method):
+    """'mpsph' -> 1, 'mpsph@1.5' -> 1.5 (linear resolution against PySPH's 80 × 80)."""
+    return float(method.split('@')[1]) if '@' in method else 1.0
+
+
+def particles(method):
+    return int(round(80 * refinement(method))) ** 2 if is_mpsph(method) else PARTICLES
+
+
+def is_mpsph(method):
+    return method.split('@')[0] == 'mpsph'
+
+
+def mpsph_cmd(scene, t_end, refine=1.0):
     case, pysph_app, _ = SCENES[scene]
+    case = list(case)
+    case[2] = str(int(round(int(case[2]) * refine)))       # --nx
     # c0 = mach_factor sqrt(σ/(ρ R_ref)), R_ref the radius the case uses (R_eq for the square)
     r_ref = 0.3 / np.sqrt(np.pi) if scene == 'squircle' else 0.25
     mach = C0 / np.sqrt(SIGMA / (RHO * r_ref))
@@ -125,9 +144,10 @@ def run(cmd, out, env):
         return json.load(f)['cpu_time']
 
 
-def runs_for(scenes, schemes):
+def runs_for(scenes, schemes, refine=(1.0,)):
     for scene in scenes:
-        yield scene, 'mpsph'
+        for r in refine:
+            yield scene, 'mpsph' if r == 1.0 else f'mpsph@{r:g}'
         for s in schemes:
             yield scene, s
 
@@ -142,40 +162,45 @@ def main(argv=None):
     ap.add_argument('--schemes', nargs='*', default=PYSPH_SCHEMES)
     ap.add_argument('--scenes', nargs='*', default=list(SCENES), choices=list(SCENES))
     ap.add_argument('--accuracy', action='store_true', help='Also run every run to t_end.')
+    ap.add_argument('--mpsph-refine', type=float, nargs='*', default=[1.0],
+                    help='mpsph also at these linear refinements of the 80 × 80 lattice '
+                         '(same error as a peer at which cost?), e.g. 1 1.5 2.')
     ap.add_argument('--t-scale', type=float, default=1.0,
                     help='Multiply every t_end (smoke tests use a tiny value).')
     ap.add_argument('--out', default='docs/benchmarks')
     a = ap.parse_args(argv)
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
     par = ['--openmp'] if a.openmp else []
-    rows = {f'{sc}/{m}': {'scene': sc, 'method': m} for sc, m in runs_for(a.scenes, a.schemes)}
+    ref = a.mpsph_refine
+    rows = {f'{sc}/{m}': {'scene': sc, 'method': m, 'particles': particles(m)}
+            for sc, m in runs_for(a.scenes, a.schemes, ref)}
 
     def cmd(scene, m, t_end):
-        if m == 'mpsph':
-            return mpsph_cmd(scene, t_end) + par
+        if is_mpsph(m):
+            return mpsph_cmd(scene, t_end, refinement(m)) + par
         return pysph_cmd(scene, m) + par + ['--tf', str(t_end)]
 
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(a.repeat):
-            for sc, m in runs_for(a.scenes, a.schemes):
+            for sc, m in runs_for(a.scenes, a.schemes, ref):
                 out = os.path.join(tmp, f'cost_{sc}_{m}_{r}')
                 c = cmd(sc, m, 1e3) + ['--max-steps', str(a.steps)]
-                if m != 'mpsph':
+                if not is_mpsph(m):
                     c += ['--disable-output']
                 t = run(c, out, env) / a.steps
                 row = rows[f'{sc}/{m}']
                 row['ms_per_step'] = min(row.get('ms_per_step', 1e300), 1e3 * t)
                 print(f'{sc:12s} {m:14s} run {r}: {1e3 * t:8.2f} ms/step', flush=True)
         if a.accuracy:
-            for sc, m in runs_for(a.scenes, a.schemes):
+            for sc, m in runs_for(a.scenes, a.schemes, ref):
                 t_end = SCENES[sc][2] * a.t_scale
                 out = os.path.join(tmp, f'acc_{sc}_{m}')
                 c = cmd(sc, m, t_end)
-                if m != 'mpsph':
+                if not is_mpsph(m):
                     c += ['--pfreq', '200']
                 cpu = run(c, out, env)
                 row = rows[f'{sc}/{m}']
-                if m == 'mpsph':
+                if is_mpsph(m):
                     with open(os.path.join(out, 'results.json')) as f:
                         res = json.load(f)
                     err, steps = res['errors'], res['steps']
@@ -188,9 +213,11 @@ def main(argv=None):
                                   if isinstance(v, float)), flush=True)
     for row in rows.values():
         if 'ms_per_step' in row:
-            row['us_per_particle_step'] = 1e3 * row['ms_per_step'] / PARTICLES
+            row['us_per_particle_step'] = 1e3 * row['ms_per_step'] / row['particles']
     for sc in a.scenes:
-        ours = rows[f'{sc}/mpsph']
+        ours = rows.get(f'{sc}/mpsph')
+        if ours is None:
+            continue
         peers = [rows[f'{sc}/{m}'] for m in a.schemes]
         fastest = min(peers, key=lambda r: r['ms_per_step'], default=None)
         for r in peers:
@@ -206,7 +233,8 @@ def main(argv=None):
         with open(path) as f:
             old = {f"{r['scene']}/{r['method']}": r for r in json.load(f)['rows']}
         for k, row in rows.items():
-            rows[k] = dict(old.get(k, {}), **row)
+            old[k] = dict(old.get(k, {}), **row)
+        rows = old          # earlier runs of other methods stay in the table
     for row in rows.values():
         if 'steps_to_t_end' in row and 'ms_per_step' in row:
             # cost to t_end at the quiet-machine step cost (the accuracy runs' own
@@ -214,7 +242,7 @@ def main(argv=None):
             row['cost_to_t_end_s'] = row['steps_to_t_end'] * row['ms_per_step'] / 1e3
     with open(path, 'w') as f:
         json.dump({'steps': a.steps, 'repeat': a.repeat, 'threads': a.threads,
-                   'openmp': a.openmp, 'particles': PARTICLES, 'mu': MU, 'sigma': SIGMA,
+                   'openmp': a.openmp, 'mu': MU, 'sigma': SIGMA,
                    'c0': C0, 'rows': list(rows.values())}, f, indent=1)
     if any('errors' in r for r in rows.values()):
         chart(rows, a.scenes, os.path.join(a.out, f'peer_comparison_{tag}.png'))
@@ -232,7 +260,7 @@ def chart(rows, scenes, path):
         for row in rows.values():
             if row['scene'] != sc or k not in row.get('errors', {}):
                 continue
-            mark = 'r*' if row['method'] == 'mpsph' else 'o'
+            mark = 'r*' if is_mpsph(row['method']) else 'o'
             ax.loglog(row['cost_to_t_end_s'], max(row['errors'][k], 1e-16), mark, ms=10)
             ax.annotate(row['method'], (row['cost_to_t_end_s'], max(row['errors'][k], 1e-16)),
                         fontsize=8, xytext=(4, 4), textcoords='offset points')
