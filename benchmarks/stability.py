@@ -240,6 +240,7 @@ def study_clustering(a):
         ax.hist(d, bins=bins, histtype='step', lw=1.5, label=name, density=True)
     ax.set_xlabel('nearest inter-particle distance / Δx')
     ax.set_ylabel('probability density')
+    ax.set_yscale('log')        # the lattice peak at 1 would hide the pairs
     ax.set_title(f'static drop, R/Δx = {a.nx}, t = {0.5 * a.t_scale}')
     ax.legend(fontsize=8)
     fig.tight_layout()
