@@ -168,7 +168,16 @@ def main(argv=None):
     ap.add_argument('--t-scale', type=float, default=1.0,
                     help='Multiply every t_end (smoke tests use a tiny value).')
     ap.add_argument('--out', default='docs/benchmarks')
+    ap.add_argument('--chart-only', action='store_true',
+                    help='Redraw the chart from the JSON already in --out.')
     a = ap.parse_args(argv)
+    if a.chart_only:
+        tag = f"threads{a.threads}{'_omp' if a.openmp else ''}"
+        path = os.path.join(a.out, f'peer_comparison_{tag}')
+        with open(path + '.json') as f:
+            rows = {f"{r['scene']}/{r['method']}": r for r in json.load(f)['rows']}
+        chart(rows, a.scenes, path + '.png')
+        return
     env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
     par = ['--openmp'] if a.openmp else []
     ref = a.mpsph_refine
@@ -258,16 +267,19 @@ def chart(rows, scenes, path):
     fig, axes = plt.subplots(1, len(pairs), figsize=(4.2 * len(pairs), 3.8), squeeze=False)
     for ax, (sc, k) in zip(axes[0], pairs):
         for row in rows.values():
-            if row['scene'] != sc or k not in row.get('errors', {}):
+            if row['scene'] != sc or k not in row.get('errors', {}) or 'cost_to_t_end_s' not in row:
                 continue
             mark = 'r*' if is_mpsph(row['method']) else 'o'
-            ax.loglog(row['cost_to_t_end_s'], max(row['errors'][k], 1e-16), mark, ms=10)
-            ax.annotate(row['method'], (row['cost_to_t_end_s'], max(row['errors'][k], 1e-16)),
+            ax.semilogx(row['cost_to_t_end_s'], row['errors'][k], mark, ms=10)
+            ax.annotate(row['method'], (row['cost_to_t_end_s'], row['errors'][k]),
                         fontsize=8, xytext=(4, 4), textcoords='offset points')
         ax.set_xlabel(f'steps to t_end × s/step, one core ({sc})')
         ax.set_ylabel(k.replace('_', ' ') + (' (relative error)' if k != 'capillary_number'
                                              else ' (late max)'))
         ax.grid(True, which='both', alpha=0.3)
+        from matplotlib.ticker import NullFormatter
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_ylim(bottom=0)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
