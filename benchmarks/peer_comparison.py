@@ -48,9 +48,11 @@ HERE = os.path.abspath(__file__)
 PYSPH_SCHEMES = ['adami', 'adami_stress', 'morris', 'tvf', 'shadloo']
 MU, SIGMA, RHO, C0 = 0.2, 1.0, 1.0, 20.0
 SCENES = {
-    # name: (mpsph case and options, PySPH app, t_end)
-    'squircle': (['squircle', '--nx', '24', '--box', '1', '--side', '0.3'], 'square', 1.0),
-    'static_drop': (['static_drop', '--nx', '20', '--radius', '0.25'], 'circle', 0.5),
+    # name: (mpsph case, its nx on the 80 × 80 lattice, its options, PySPH app, t_end,
+    #        R_ref of the case's c0 = mach_factor sqrt(σ/(ρ R_ref)))
+    'squircle': ('squircle', 24, ['--box', '1', '--side', '0.3'], 'square', 1.0,
+                 0.3 / np.sqrt(np.pi)),
+    'static_drop': ('static_drop', 20, ['--radius', '0.25'], 'circle', 0.5, 0.25),
 }
 PARTICLES = 6400
 
@@ -69,19 +71,16 @@ def is_mpsph(method):
 
 
 def mpsph_cmd(scene, t_end, refine=1.0):
-    case, pysph_app, _ = SCENES[scene]
-    case = list(case)
-    case[2] = str(int(round(int(case[2]) * refine)))       # --nx
-    # c0 = mach_factor sqrt(σ/(ρ R_ref)), R_ref the radius the case uses (R_eq for the square)
-    r_ref = 0.3 / np.sqrt(np.pi) if scene == 'squircle' else 0.25
+    case, nx, opts, _, _, r_ref = SCENES[scene]
     mach = C0 / np.sqrt(SIGMA / (RHO * r_ref))
-    return [sys.executable, '-m', 'mpsph.cli', 'run'] + case + [
+    nx = int(round(nx * refine))
+    return [sys.executable, '-m', 'mpsph.cli', 'run', case, '--nx', str(nx)] + opts + [
         '--mu', str(MU), '--sigma', str(SIGMA), '--rho', str(RHO),
         '--mach-factor', repr(float(mach)), '--t-end', str(t_end)]
 
 
 def pysph_cmd(scene, scheme):
-    app = SCENES[scene][1]
+    app = SCENES[scene][3]
     return [sys.executable, HERE, 'pysph-app', app, '--scheme', scheme]
 
 
@@ -202,7 +201,7 @@ def main(argv=None):
                 print(f'{sc:12s} {m:14s} run {r}: {1e3 * t:8.2f} ms/step', flush=True)
         if a.accuracy:
             for sc, m in runs_for(a.scenes, a.schemes, ref):
-                t_end = SCENES[sc][2] * a.t_scale
+                t_end = SCENES[sc][4] * a.t_scale
                 out = os.path.join(tmp, f'acc_{sc}_{m}')
                 c = cmd(sc, m, t_end)
                 if not is_mpsph(m):

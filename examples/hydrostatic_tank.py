@@ -52,6 +52,7 @@ class HydrostaticTank(PeriodicChannelCase):
     nx_help = 'particles across the height H'
     nx_range = (6, 400)
     history_every = 50
+    mpi_hint = 'run it with --closed on several ranks, or serially or on a GPU'
 
     def add_case_options(self, group):
         group.add_argument('--height', type=float, default=1.0, help='Height H.')

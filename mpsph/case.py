@@ -77,6 +77,25 @@ class MpsphCase(Application):
         """Physical and numerical parameters written to results.json."""
         return {'nx': self.nx}
 
+    # -- domain ----------------------------------------------------------
+    mpi_hint = 'run it serially or on a GPU'
+
+    def periodic_box(self):
+        """``DomainManager`` keywords of a periodic case (None: no periodicity)."""
+        return None
+
+    def create_domain(self):
+        box = self.periodic_box()
+        if box is None:
+            return None
+        if self.parallel:
+            raise ParameterError(
+                f"mpsph: {self.case_name} is periodic, and PySPH's MPI parallel manager "
+                "makes no periodic ghosts (pysph/parallel/parallel_manager.pyx): "
+                f"{self.mpi_hint}")
+        from mpsph.domain import domain_manager
+        return domain_manager(**box)
+
     # -- running ---------------------------------------------------------
     def _history_arrays(self):
         return [pa for pa in self.particles if pa.name in self.scheme.fluids]
@@ -88,7 +107,8 @@ class MpsphCase(Application):
             self.record_history(solver, step)
         elif self._host_arrays:
             # A diverging state can crash PySPH (NNPS overflow, segmentation fault)
-            # within a few steps: on the CPU the check costs ~1 % of a step.
+            # within a few steps. On the CPU the check is cheap: 0.16 ms on the
+            # 6 400-particle squircle (8 464 with ghosts), 1.3 % of its 12 ms step.
             why = self._diverged()
             if why:
                 self._blow_up(solver, why)
@@ -312,11 +332,6 @@ class PeriodicDropCase(MpsphCase):
         self.t_end = check_positive('t_end', o.t_end)
         self.dim = check_choice('dim', getattr(o, 'dim', 2), self.dims)
         self.walls = bool(o.walls)
-        if self.parallel and not self.walls:
-            raise ParameterError(
-                f"mpsph: {self.case_name} is periodic, and PySPH's MPI parallel manager "
-                "makes no periodic ghosts (pysph/parallel/parallel_manager.pyx); run it "
-                "with --walls on several ranks, or serially/on a GPU without")
         self.consume_geometry()
         self.c0 = self.mach_factor * math.sqrt(self.sigma / (self.rho * self.R_ref))
 
@@ -352,14 +367,15 @@ class PeriodicDropCase(MpsphCase):
                               tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
-    def create_domain(self):
+    mpi_hint = 'run it with --walls on several ranks, or serially or on a GPU'
+
+    def periodic_box(self):
         if self.walls:
             return None
-        from mpsph.domain import domain_manager
         three = self.dim == 3
-        return domain_manager(xmin=0, xmax=self.L, ymin=0, ymax=self.L,
-                              zmin=0, zmax=self.L if three else 0,
-                              periodic_in_x=True, periodic_in_y=True, periodic_in_z=three)
+        return dict(xmin=0, xmax=self.L, ymin=0, ymax=self.L, zmin=0,
+                    zmax=self.L if three else 0, periodic_in_x=True, periodic_in_y=True,
+                    periodic_in_z=three)
 
     def create_particles(self):
         dx = self.dx
@@ -396,17 +412,8 @@ class PeriodicChannelCase(MpsphCase):
     """
     closed = False
 
-    def create_domain(self):
-        if self.closed:
-            return None
-        if self.parallel:
-            raise ParameterError(
-                f"mpsph: {self.case_name} is periodic in x, and PySPH's MPI parallel "
-                "manager makes no periodic ghosts (pysph/parallel/parallel_manager.pyx): "
-                "run it serially or on a GPU" +
-                (", or with --closed" if 'closed' in vars(self.options) else ""))
-        from mpsph.domain import domain_manager
-        return domain_manager(xmin=0, xmax=self.width, periodic_in_x=True)
+    def periodic_box(self):
+        return None if self.closed else dict(xmin=0, xmax=self.width, periodic_in_x=True)
 
     def channel_lattice(self):
         """Fluid lattice (x, y) and wall lattice (xw, yw): enough wall layers for

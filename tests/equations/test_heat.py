@@ -7,6 +7,7 @@ from pysph.base.utils import get_particle_array
 from pysph.sph.equation import Group
 
 from mpsph.equations.heat import HeatConductionHarmonicMean
+from tests.conftest import ROOT, opencl_available
 from tests.helpers import evaluate, lattice, periodic
 
 KERNEL = WendlandQuintic(dim=2)
@@ -104,13 +105,12 @@ print(np.abs(pa.aT[real] - want).max() / np.abs(want).max())
 
 
 @pytest.mark.opencl
+@pytest.mark.skipif(not opencl_available(),
+                    reason='no OpenCL platform (install pocl-binary-distribution)')
 def test_heat_conduction_on_opencl_matches_the_lattice_symbol():
     import os
     import subprocess
     import sys
-    from tests.conftest import ROOT, opencl_available
-    if not opencl_available():
-        pytest.skip('no OpenCL platform (install pocl-binary-distribution)')
     proc = subprocess.run([sys.executable, '-c', OPENCL_SCRIPT], capture_output=True,
                           text=True, cwd=ROOT, env=dict(os.environ, PYTHONPATH=ROOT))
     assert proc.returncode == 0, proc.stderr[-2000:]
