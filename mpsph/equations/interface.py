@@ -221,8 +221,14 @@ class SurfaceForceCSF(Equation):
     .. math::
 
         \frac{d\mathbf{u}_a}{dt} \mathrel{+}= N_a\,
-        \frac{\sigma}{\langle\rho\rangle}\,\kappa_a\,\mathbf{n}_a,
+        \frac{\sigma}{\langle\rho\rangle}\,\kappa_a\,|\mathbf{n}_a|\,
+        \hat{\mathbf{n}}_a,
         \qquad \langle\rho\rangle = \tfrac12(\rho_{0,1} + \rho_{0,2}) .
+
+    Written with :math:`|\mathbf{n}_a|\hat{\mathbf{n}}_a` (equal to
+    :math:`\mathbf{n}_a` wherever :math:`N_a = 1`) so that a corrected
+    direction :math:`\hat{\mathbf{n}}_a` near a wall
+    (:class:`mpsph.equations.wetting.ContactAngleNormal`) turns the force too.
 
     For equal densities this is :math:`\sigma\kappa_a\mathbf{n}_a/\rho_a`.
     The force is not pairwise antisymmetric, so it conserves total momentum
@@ -243,8 +249,8 @@ class SurfaceForceCSF(Equation):
         :math:`\langle\rho\rangle` of the two phases; pass the destination's
         own density to switch the density scaling off.
 
-    Properties: ``d_au, d_av, d_aw``, ``d_kappa``, ``d_nflag``, ``d_nx, d_ny,
-    d_nz``.
+    Properties: ``d_au, d_av, d_aw``, ``d_kappa``, ``d_nflag``, ``d_nmag``,
+    ``d_nhx, d_nhy, d_nhz``.
     """
 
     def __init__(self, dest, sources, sigma, rho_mean):
@@ -253,13 +259,13 @@ class SurfaceForceCSF(Equation):
         self.coeff = sigma / rho_mean
         super().__init__(dest, sources)
 
-    def post_loop(self, d_idx, d_au, d_av, d_aw, d_kappa, d_nflag, d_nx, d_ny,
-                  d_nz):
+    def post_loop(self, d_idx, d_au, d_av, d_aw, d_kappa, d_nflag, d_nmag, d_nhx,
+                  d_nhy, d_nhz):
         if d_nflag[d_idx] > 0.5:
-            fac = self.coeff * d_kappa[d_idx]
-            d_au[d_idx] += fac * d_nx[d_idx]
-            d_av[d_idx] += fac * d_ny[d_idx]
-            d_aw[d_idx] += fac * d_nz[d_idx]
+            fac = self.coeff * d_kappa[d_idx] * d_nmag[d_idx]
+            d_au[d_idx] += fac * d_nhx[d_idx]
+            d_av[d_idx] += fac * d_nhy[d_idx]
+            d_aw[d_idx] += fac * d_nhz[d_idx]
 
 
 class InterfaceLength(Equation):

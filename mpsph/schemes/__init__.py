@@ -10,7 +10,7 @@ def register_scheme(cls):
     return cls
 
 
-from .wcsph import Phase, ThetaWCSPHScheme  # noqa: E402,F401
+from .wcsph import Phase, ThetaWCSPHScheme, plane_wall_geometry  # noqa: E402,F401
 from .isph import ISPHProjectionScheme, ThermalModel  # noqa: E402,F401
 
 

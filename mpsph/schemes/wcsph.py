@@ -41,6 +41,7 @@ from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip)
 from mpsph.equations.walls import WallExtrapolationAdami
+from mpsph.equations.wetting import ContactAngleNormal
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
@@ -55,6 +56,8 @@ FLUID_PROPS = [
 INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
                    'kappa', 'kden', 'knn', 'cden']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
+WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
+WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
 OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta',
                 'pid', 'gid', 'tag', 'color']
 
@@ -115,6 +118,18 @@ class ThetaWCSPHScheme(Scheme):
         Initial particle spacing (sets h = hdx·dx and the time-step limits).
     sigma : dict
         ``{(phase_a, phase_b): σ}``; at most one interface with σ > 0.
+    contact_angle : dict
+        ``{wall: θ_D}`` in degrees, 0 < θ_D < 180, measured through the first
+        phase of the σ interface: the wall's contact angle
+        (:class:`mpsph.equations.wetting.ContactAngleNormal`). Walls not listed
+        get no correction (the interface meets them at whatever angle the
+        flow gives). A wetting wall's array needs its surface normal and the
+        depth of each particle below the surface (``make_wall_array(normal=,
+        depth=)``).
+    wetting_width : float
+        Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
+        (default: that largest value, at which the wall's first dummy layer
+        leaves the kernel support).
     gravity : tuple
         Body acceleration (gx, gy, gz).
     density : str
@@ -149,7 +164,8 @@ class ThetaWCSPHScheme(Scheme):
                  gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
-                 free_surface=None, pressure='theta', tf=1.0, pfreq=None):
+                 free_surface=None, pressure='theta', contact_angle=None,
+                 wetting_width=None, tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.slip_walls = list(slip_walls)
@@ -166,6 +182,8 @@ class ThetaWCSPHScheme(Scheme):
         self.csf_density_scaling = csf_density_scaling
         self.free_surface = free_surface
         self.pressure = pressure
+        self.contact_angle = dict(contact_angle or {})
+        self.wetting_width = wetting_width
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -228,6 +246,18 @@ class ThetaWCSPHScheme(Scheme):
         if self.shepard and len(self.phases) > 1:
             raise ParameterError(
                 "mpsph: free_surface=True needs a single phase (no air phase)")
+        for w, theta in self.contact_angle.items():
+            if w not in self.walls:
+                raise ParameterError(
+                    f"mpsph: contact_angle wall {w!r} is not one of the walls {self.walls}")
+            check_range(f'contact_angle[{w!r}]', theta, lo=0.0, hi=180.0,
+                        lo_open=True, hi_open=True)
+        if self.contact_angle and self.interface is None:
+            raise ParameterError(
+                "mpsph: contact_angle needs surface tension (a sigma > 0 interface)")
+        if self.wetting_width is not None and self.dx is not None:
+            check_range('wetting_width', self.wetting_width, lo=0.0,
+                        hi=self.max_blending_width(), lo_open=True)
         self.fluids = names
         self.solids = list(self.walls)
 
@@ -240,6 +270,18 @@ class ThetaWCSPHScheme(Scheme):
     @property
     def h(self):
         return self.hdx * self.dx
+
+    def max_blending_width(self):
+        """The largest δ: the distance from the wall surface at which the first
+        layer of dummy particles (Δx/2 deep) leaves the kernel support; beyond it
+        a particle cannot measure its distance to the wall."""
+        return self.get_kernel().radius_scale * self.h - 0.5 * self.dx
+
+    def blending_width(self):
+        """δ of the contact-angle correction: ``wetting_width`` or its largest value."""
+        if self.wetting_width is not None:
+            return self.wetting_width
+        return self.max_blending_width()
 
     def dt_limits(self):
         """Time-step limits [s] (without ``dt_factor``), by name."""
@@ -343,11 +385,23 @@ class ThetaWCSPHScheme(Scheme):
             raise ParameterError(f"mpsph: pressure below the EOS limit for phase {name!r}")
         return ph.rho0 / self.lattice_theta() * base ** (1.0 / ph.gamma)
 
-    def make_wall_array(self, name, **coords):
-        """Dummy-wall particle array ``name`` (pass u, v, w for a moving wall)."""
+    def make_wall_array(self, name, normal=None, depth=None, **coords):
+        """Dummy-wall particle array ``name`` (pass u, v, w for a moving wall).
+
+        A wall with a contact angle also needs ``normal`` (its surface's unit
+        normal out of the wall, a 3-tuple or three arrays) and ``depth`` (each
+        particle's distance below the surface, > 0); :func:`plane_wall_geometry`
+        gives both for a plane wall.
+        """
         rho_ref = self.phases[0].rho0
         values = dict(m=rho_ref * self.dx ** self.dim, h=self.h, rho=rho_ref,
                       theta=1.0 / self.dx ** self.dim)
+        if name in self.contact_angle:
+            if normal is None or depth is None:
+                raise ParameterError(
+                    f"mpsph: wall {name!r} has a contact angle: make_wall_array needs "
+                    "its surface 'normal' and the particles' 'depth' below it")
+            values.update(wnx=normal[0], wny=normal[1], wnz=normal[2], wdepth=depth)
         return self._make_array(name, len(coords['x']), values, coords)
 
     def _make_array(self, name, n, values, coords):
@@ -363,7 +417,11 @@ class ThetaWCSPHScheme(Scheme):
                 props += INTERFACE_PROPS
             if self.shepard:
                 props.append('shep')
+            if self.contact_angle and name in self.interface[:2]:
+                props += WETTING_PROPS
             return props
+        if name in self.contact_angle:
+            return WALL_PROPS + WETTING_WALL_PROPS
         return list(WALL_PROPS)
 
     def _output_props(self, name):
@@ -435,6 +493,11 @@ class ThetaWCSPHScheme(Scheme):
                                                       dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
+                # walls of one contact angle share one correction
+                for theta in sorted(set(self.contact_angle.values())):
+                    ws = [w for w in walls if self.contact_angle.get(w) == theta]
+                    g1.append(ContactAngleNormal(dest=name, sources=ws, theta=theta,
+                                                 width=self.blending_width()))
         for w in walls:
             g1.append(NumberDensitySummation(dest=w, sources=everything))
         groups = [Group(equations=g1, real=False, name='density_normal')]
@@ -481,3 +544,15 @@ class ThetaWCSPHScheme(Scheme):
                                            gx=gx, gy=gy, gz=gz))
         groups.append(Group(equations=g3, name='forces'))
         return groups
+
+
+def plane_wall_geometry(x, y, z, point, normal):
+    """``(normal, depth)`` of the dummy particles at ``x, y, z`` below the plane
+    through ``point`` with unit normal ``normal`` (out of the wall), for
+    ``make_wall_array``; the depth is the particles' distance below the plane."""
+    n = np.asarray(normal, dtype=float)
+    if n.shape != (3,) or not np.isclose(np.linalg.norm(n), 1.0):
+        raise ParameterError(f"mpsph: a wall 'normal' must be a unit 3-vector (got {normal!r})")
+    depth = -((np.asarray(x) - point[0]) * n[0] + (np.asarray(y) - point[1]) * n[1] +
+              (np.asarray(z) - point[2]) * n[2])
+    return tuple(n), depth

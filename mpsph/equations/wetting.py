@@ -1,0 +1,149 @@
+"""Wetting: the contact-angle-corrected interface normal near dummy walls.
+
+References
+----------
+.. [Olejnik2020] M. Olejnik, J. Pozorski, "A robust method for wetting phenomena within
+   smoothed particle hydrodynamics", Flow Turbul. Combust. 104 (2020) 297,
+   doi:10.1007/s10494-019-00048-6.
+.. [Pozorski2023] the lecture in ``shared/lecture``: "Wetting phenomena in SPH",
+   the modified normal in the triple-point region.
+.. [Brackbill1992] J. U. Brackbill, D. B. Kothe, C. Zemach, J. Comput. Phys. 100
+   (1992) 335: the wall adhesion condition n̂ = n⊥ cos θ + n∥ sin θ at the wall.
+"""
+from math import cos, pi, sin, sqrt
+
+from pysph.sph.equation import Equation
+
+
+class ContactAngleNormal(Equation):
+    r"""**Contact-angle-corrected unit normal near a wall** ([Olejnik2020]_, lecture [Pozorski2023]_)
+
+    The lecture's modified normal in the triple-point region,
+
+    .. math::
+
+        \mathbf{n}_{mod} = \alpha\,(\mathbf{n}_\perp\cos\theta_D +
+        \mathbf{n}_\parallel\sin\theta_D) + (1 - \alpha)
+        \frac{\nabla c}{|\nabla c|},
+
+    written in mpsph's sign convention, where :math:`\hat{\mathbf{n}}_a =
+    \nabla c/|\nabla c|` points *into* the colour-1 phase (the phase through
+    which :math:`\theta_D` is measured, the liquid), as coded:
+
+    .. math::
+
+        \mathbf{n}^w_a = -\mathbf{n}_{\perp,a}\cos\theta_D +
+            \mathbf{t}_a\sin\theta_D, \qquad
+        \mathbf{t}_a = \frac{\hat{\mathbf{n}}_a - (\hat{\mathbf{n}}_a\cdot
+            \mathbf{n}_{\perp,a})\mathbf{n}_{\perp,a}}{|\,\cdot\,|},
+
+        \hat{\mathbf{n}}_a \leftarrow \frac{\alpha_a\mathbf{n}^w_a +
+            (1-\alpha_a)\hat{\mathbf{n}}_a}{|\alpha_a\mathbf{n}^w_a +
+            (1-\alpha_a)\hat{\mathbf{n}}_a|}, \qquad
+        \alpha_a = \tfrac12\left(1 + \cos\frac{\pi d_a}{\delta}\right)
+            \ (d_a < \delta), \quad 0 \ (d_a \ge \delta).
+
+    :math:`-\mathbf{n}^w` is the liquid's outward normal at the wall, at
+    :math:`\theta_D` from the wall normal (Brackbill's wall adhesion
+    condition), and :math:`\mathbf{t}` (:math:`\mathbf{n}_\parallel`) is the
+    wall-tangential direction of the particle's own colour gradient, so the
+    correction only turns the normal about the contact line, in 2D and 3D.
+    The wall normal :math:`\mathbf{n}_\perp` (out of the wall, into the
+    fluid) and the distance :math:`d_a` to the wall surface are kernel
+    averages over the wall's dummy particles, each of which carries its
+    surface normal ``wnx, wny, wnz`` and its depth ``wdepth`` below the
+    surface (exact for a plane wall):
+
+    .. math::
+
+        \mathbf{n}_{\perp,a} = \frac{\sum_w \mathbf{n}_w W_{aw}}
+            {|\sum_w \mathbf{n}_w W_{aw}|}, \qquad
+        d_a = \frac{\sum_w [(\mathbf{r}_a - \mathbf{r}_w)\cdot\mathbf{n}_w -
+            \mathrm{depth}_w] W_{aw}}{\sum_w W_{aw}} .
+
+    Choices (the paper leaves the form of α to the user): α is a cosine ramp,
+    1 on the wall and 0 at the blending width δ, smooth (C¹) so that the
+    curvature −∇·n̂ computed from the modified normals has no kink at d = δ;
+    the blend is renormalised to a unit vector (κ = −∇·n̂ needs a unit field);
+    only particles with a reliable normal (N_a = 1) and a wall in their kernel
+    support are corrected. Where the colour gradient is normal to the wall
+    (|t| < 1e-6: no contact line, e.g. a film lying on the wall) the normal
+    is left alone. The CSF force then uses σκ|∇c| n̂ with this n̂
+    (:class:`mpsph.equations.interface.SurfaceForceCSF`): the curvature the
+    turning normal creates near the wall is what drives the contact line to
+    θ_D.
+
+    Parameters
+    ----------
+    theta : float
+        Contact angle θ_D in degrees, measured through the colour-1 phase,
+        0 < θ < 180.
+    width : float
+        Blending width δ (a length), > 0. A particle measures d only while a
+        dummy particle is in its kernel support, i.e. for d below the kernel
+        radius minus the first layer's depth; the scheme's default δ is that
+        distance, so α reaches 0 where the wall leaves the support.
+
+    Properties: ``d_nhx, d_nhy, d_nhz``, ``d_nflag``, ``d_cwx, d_cwy, d_cwz``,
+    ``d_cwd``, ``d_cww``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
+    """
+
+    def __init__(self, dest, sources, theta, width):
+        self.theta = theta
+        self.width = width
+        self.cos_t = cos(theta * pi / 180.0)
+        self.sin_t = sin(theta * pi / 180.0)
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_cwx, d_cwy, d_cwz, d_cwd, d_cww):
+        d_cwx[d_idx] = 0.0
+        d_cwy[d_idx] = 0.0
+        d_cwz[d_idx] = 0.0
+        d_cwd[d_idx] = 0.0
+        d_cww[d_idx] = 0.0
+
+    def loop(self, d_idx, d_cwx, d_cwy, d_cwz, d_cwd, d_cww, s_idx, s_wnx, s_wny,
+             s_wnz, s_wdepth, WIJ, XIJ):
+        d_cwx[d_idx] += s_wnx[s_idx] * WIJ
+        d_cwy[d_idx] += s_wny[s_idx] * WIJ
+        d_cwz[d_idx] += s_wnz[s_idx] * WIJ
+        d_cwd[d_idx] += (XIJ[0] * s_wnx[s_idx] + XIJ[1] * s_wny[s_idx] +
+                         XIJ[2] * s_wnz[s_idx] - s_wdepth[s_idx]) * WIJ
+        d_cww[d_idx] += WIJ
+
+    def post_loop(self, d_idx, d_nhx, d_nhy, d_nhz, d_nflag, d_cwx, d_cwy, d_cwz,
+                  d_cwd, d_cww):
+        wn = sqrt(d_cwx[d_idx] * d_cwx[d_idx] + d_cwy[d_idx] * d_cwy[d_idx] +
+                  d_cwz[d_idx] * d_cwz[d_idx])
+        if d_cww[d_idx] > 1e-12:
+            d_cwd[d_idx] /= d_cww[d_idx]
+        else:
+            d_cwd[d_idx] = self.width
+        px = 0.0
+        py = 0.0
+        pz = 0.0
+        if wn > 1e-12:
+            px = d_cwx[d_idx] / wn
+            py = d_cwy[d_idx] / wn
+            pz = d_cwz[d_idx] / wn
+        nn = d_nhx[d_idx] * px + d_nhy[d_idx] * py + d_nhz[d_idx] * pz
+        tx = d_nhx[d_idx] - nn * px
+        ty = d_nhy[d_idx] - nn * py
+        tz = d_nhz[d_idx] - nn * pz
+        tm = sqrt(tx * tx + ty * ty + tz * tz)
+        d = d_cwd[d_idx]
+        if d < 0.0:
+            d = 0.0
+        if d_nflag[d_idx] > 0.5 and d < self.width and wn > 1e-12 and tm > 1e-6:
+            alpha = 0.5 * (1.0 + cos(pi * d / self.width))
+            mx = (alpha * (tx / tm * self.sin_t - px * self.cos_t) +
+                  (1.0 - alpha) * d_nhx[d_idx])
+            my = (alpha * (ty / tm * self.sin_t - py * self.cos_t) +
+                  (1.0 - alpha) * d_nhy[d_idx])
+            mz = (alpha * (tz / tm * self.sin_t - pz * self.cos_t) +
+                  (1.0 - alpha) * d_nhz[d_idx])
+            mm = sqrt(mx * mx + my * my + mz * mz)
+            if mm > 1e-12:
+                d_nhx[d_idx] = mx / mm
+                d_nhy[d_idx] = my / mm
+                d_nhz[d_idx] = mz / mm

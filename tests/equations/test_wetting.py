@@ -1,0 +1,140 @@
+"""The contact-angle normal alone on static particle sets (tier a)."""
+import numpy as np
+import pytest
+from pysph.base.kernels import WendlandQuintic
+from pysph.base.utils import get_particle_array
+from pysph.sph.equation import Group
+
+from mpsph.equations.interface import ColorGradientNumberDensity, UnitNormalThreshold
+from mpsph.equations.wetting import ContactAngleNormal
+from mpsph.schemes.wcsph import WETTING_PROPS, plane_wall_geometry
+from tests.helpers import evaluate, fluid_array
+
+HDX = 1.5
+
+
+def wall_array(x, y, z, dx, dim=2):
+    normal, depth = plane_wall_geometry(x, y, z, (0, 0, 0), (0, 0, 1) if dim == 3 else (0, 1, 0))
+    pa = get_particle_array(name='wall', x=x, y=y, z=z, m=dx ** dim, h=HDX * dx, rho=1.0,
+                            wnx=normal[0], wny=normal[1], wnz=normal[2], wdepth=depth)
+    return pa
+
+
+def inclined_film(phi_deg, n=32, theta=60.0, width=None, dim=2, flip=False):
+    """Lattice above a wall at y = 0 (z = 0 in 3D); colour 1 on one side of a straight
+    interface through the origin whose normal makes ``phi_deg`` with the wall. Returns the
+    fluid and the wall after the normal and its correction."""
+    dx = 1.0 / n
+    layers = 4
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    up = (np.arange(-layers, n // 2) + 0.5) * dx
+    if dim == 2:
+        X, Y = np.meshgrid(ax, up, indexing='ij')
+        x, y, z = X.ravel(), Y.ravel(), 0 * X.ravel()
+        h = y
+    else:
+        ax3 = (np.arange(-n // 4, n // 4) + 0.5) * dx
+        X, Y, Z = np.meshgrid(ax, ax3, up, indexing='ij')
+        x, y, z = X.ravel(), Y.ravel(), Z.ravel()
+        h = z
+    phi = np.radians(phi_deg)
+    # the colour gradient direction (into the colour-1 phase) at φ from the wall's
+    # inward normal: its wall-tangential part along +x (3D: along (1, 1)/√2)
+    if dim == 2:
+        g = np.array([np.sin(phi), -np.cos(phi), 0.0])
+    else:
+        g = np.array([np.sin(phi) / np.sqrt(2), np.sin(phi) / np.sqrt(2), -np.cos(phi)])
+    if flip:
+        g = -g
+    s = x * g[0] + y * g[1] + z * g[2]
+    fluid = h > 0
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, z=z[fluid], dim=dim,
+                     color=(s[fluid] > 0).astype(float))
+    for p in WETTING_PROPS:
+        pa.add_property(p)
+    wall = wall_array(x[~fluid], y[~fluid], z[~fluid], dx, dim)
+    # the scheme's default: the wall's first layer (depth dx/2) is in the kernel support
+    width = (2 * HDX - 0.5) * dx if width is None else width
+    eqs = [ColorGradientNumberDensity(dest='fluid', sources=['fluid'], dim=dim),
+           UnitNormalThreshold(dest='fluid', sources=None, epsilon=0.02)]
+    # the uncorrected normal, for comparison
+    evaluate([pa, wall], [Group(equations=eqs, real=False)], WendlandQuintic(dim=dim), dim=dim)
+    raw = np.c_[pa.nhx, pa.nhy, pa.nhz].copy()
+    eqs.append(ContactAngleNormal(dest='fluid', sources=['wall'], theta=theta, width=width))
+    evaluate([pa, wall], [Group(equations=eqs, real=False)], WendlandQuintic(dim=dim), dim=dim)
+    return pa, raw, g, dx, width, (h[fluid], x[fluid])
+
+
+@pytest.mark.parametrize('dim', [2, 3])
+@pytest.mark.parametrize('theta', [30.0, 90.0, 150.0])
+def test_wide_blend_gives_the_prescribed_angle(dim, theta):
+    # with δ ≫ the film, α ≈ 1 near the wall: the liquid's outward normal −n̂ makes
+    # θ with the wall normal, and it turns only about the contact line
+    pa, raw, g, dx, width, (h, x) = inclined_film(70.0, theta=theta, width=100.0, dim=dim)
+    wall_n = np.array([0, 0, 1.0]) if dim == 3 else np.array([0, 1.0, 0])
+    near = (pa.nflag > 0) & (h < 2 * dx) & (np.abs(x) < 0.3)
+    assert near.sum() >= 4
+    n = np.c_[pa.nhx, pa.nhy, pa.nhz][near]
+    alpha = 0.5 * (1 + np.cos(np.pi * h[near] / width))
+    cos_meas = -(n @ wall_n)
+    # α < 1 by (π h/δ)²/4 < 1e-5 here
+    assert np.allclose(cos_meas, np.cos(np.radians(theta)), atol=2e-3), cos_meas
+    assert np.allclose(np.linalg.norm(n, axis=1), 1.0)
+    # in the plane of the wall normal and the uncorrected normal
+    triple = np.einsum('ij,ij->i', n, np.cross(wall_n, raw[near]))
+    assert np.max(np.abs(triple)) < 1e-10
+    assert np.all(alpha > 0.999)
+
+
+@pytest.mark.parametrize('flip', [False, True])
+def test_blend_follows_the_formula_and_leaves_the_bulk_alone(flip):
+    theta = 50.0
+    pa, raw, g, dx, width, (h, x) = inclined_film(70.0, theta=theta, flip=flip)
+    n = np.c_[pa.nhx, pa.nhy, pa.nhz]
+    rel = pa.nflag > 0
+    far = rel & (h >= width)
+    assert far.sum() > 10 and np.array_equal(n[far], raw[far])
+    near = rel & (h < width) & (np.abs(x) < 0.3)
+    assert near.sum() >= 6
+    wall_n = np.array([0, 1.0, 0])
+    t = raw[near] - np.outer(raw[near] @ wall_n, wall_n)
+    t /= np.linalg.norm(t, axis=1)[:, None]
+    nw = -np.cos(np.radians(theta)) * wall_n + np.sin(np.radians(theta)) * t
+    alpha = (0.5 * (1 + np.cos(np.pi * h[near] / width)))[:, None]
+    m = alpha * nw + (1 - alpha) * raw[near]
+    m /= np.linalg.norm(m, axis=1)[:, None]
+    assert np.allclose(n[near], m, atol=1e-10)
+    # the correction turns the normal towards θ: closer to it than the 70° it started at
+    ang = np.degrees(np.arccos(np.clip(-(n[near] @ wall_n), -1, 1)))
+    raw_ang = np.degrees(np.arccos(np.clip(-(raw[near] @ wall_n), -1, 1)))
+    assert np.all(np.abs(ang - theta) <= np.abs(raw_ang - theta) + 1e-9)
+    # particles without a reliable normal are untouched
+    assert np.array_equal(n[~rel], raw[~rel])
+
+
+def test_mirror_images_get_mirror_normals():
+    # a symmetric pair of contact lines (a liquid strip |x| < a): the corrected
+    # normals are mirror images about x = 0
+    n = 32
+    dx = 1.0 / n
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    up = (np.arange(-4, n // 2) + 0.5) * dx
+    X, Y = np.meshgrid(ax, up, indexing='ij')
+    x, y = X.ravel(), Y.ravel()
+    fluid = y > 0
+    colour = ((np.abs(x) < 0.2) & (y < 0.3)).astype(float)
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=colour[fluid])
+    for p in WETTING_PROPS:
+        pa.add_property(p)
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    eqs = [ColorGradientNumberDensity(dest='fluid', sources=['fluid'], dim=2),
+           UnitNormalThreshold(dest='fluid', sources=None, epsilon=0.02),
+           ContactAngleNormal(dest='fluid', sources=['wall'], theta=40.0, width=3 * HDX * dx)]
+    evaluate([pa, wall], [Group(equations=eqs, real=False)], WendlandQuintic(dim=2))
+    key = np.round(np.c_[pa.x, pa.y] / dx * 2).astype(int)
+    index = {tuple(k): i for i, k in enumerate(key)}
+    mirror = np.array([index[(-k[0], k[1])] for k in key])
+    assert np.allclose(pa.nhx, -pa.nhx[mirror], atol=1e-12)
+    assert np.allclose(pa.nhy, pa.nhy[mirror], atol=1e-12)
+    changed = np.abs(pa.nhy) > 0
+    assert changed.sum() > 0
