@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from mpsph.reference import (HYSING_CASE1, HYSING_CASE1_POINTS, bubble_numbers, from_eo_mo,
-                             hysing_case1_series, rayleigh_taylor_growth_rate)
+                             hysing_case1_series, rayleigh_taylor_growth_rate, sessile_cap,
+                             sessile_drop_profile)
 
 K = 2 * math.pi
 
@@ -56,3 +57,59 @@ def test_bubble_numbers_round_trip_and_hysing_values():
     assert (sigma, mu) == pytest.approx((h['sigma'], h['mu1']))
     assert from_eo_mo(nums['Eo'], None, h['rho1'], h['g'], 2 * h['radius']) == (
         pytest.approx(h['sigma']), None)
+
+
+@pytest.mark.parametrize('theta_deg', [20, 50, 90, 150])
+def test_sessile_cap_geometry(theta_deg):
+    th = math.radians(theta_deg)
+    cap = sessile_cap(1.3, th)
+    R = cap['R']
+    # area of the circular segment below the chord, above the wall
+    assert R * R * (th - math.sin(th) * math.cos(th)) == pytest.approx(1.3, rel=1e-12)
+    # the chord and height of a circle whose centre is at yc
+    assert cap['w'] == pytest.approx(2 * math.sqrt(R * R - cap['yc'] ** 2), rel=1e-12)
+    assert cap['h'] == pytest.approx(R + cap['yc'], rel=1e-12)
+
+
+@pytest.mark.parametrize('theta_deg', [30, 50, 150])
+def test_young_laplace_without_gravity_is_the_cap(theta_deg):
+    th = math.radians(theta_deg)
+    prof = sessile_drop_profile(math.pi / 2, th)
+    cap = sessile_cap(math.pi / 2, th)
+    assert prof['h'] == pytest.approx(cap['h'], rel=1e-9)
+    assert prof['w'] == pytest.approx(cap['w'], rel=1e-9)
+    assert prof['apex_curvature'] == pytest.approx(1 / cap['R'], rel=1e-9)
+    # every profile point on the circle
+    r = np.hypot(prof['x'], prof['y'] - cap['yc'])
+    assert np.max(np.abs(r - cap['R'])) < 1e-9
+
+
+def test_young_laplace_with_gravity_keeps_the_area_and_flattens_to_the_puddle():
+    th = math.radians(50)
+    area = math.pi / 2
+    heights = []
+    for eo in (1.0, 10.0, 100.0):
+        lc = 2.0 / math.sqrt(eo)
+        prof = sessile_drop_profile(area, th, lc)
+        # the profile's own area (trapezoids over the right half, doubled)
+        x, y = prof['x'], prof['y']
+        a = -2 * np.trapezoid(x, y)
+        assert a == pytest.approx(area, rel=1e-5)
+        # the wall angle: the last segment's slope (a secant over the last RK4 step,
+        # 3θ/n wide in φ: off by about half of it, 0.075°)
+        slope = math.atan2(y[-2] - y[-1], x[-1] - x[-2])
+        assert math.degrees(slope) == pytest.approx(50.0, abs=0.1)
+        heights.append(prof['h'])
+    assert heights[0] > heights[1] > heights[2]
+    # a large puddle: h → 2 l_c sin(θ/2)
+    lc = 0.1
+    assert sessile_drop_profile(20.0, th, lc)['h'] == pytest.approx(
+        2 * lc * math.sin(th / 2), rel=1e-6)
+
+
+def test_sessile_references_reject_bad_angles():
+    for bad in (0.0, math.pi, -0.1):
+        with pytest.raises(ValueError, match='contact angle'):
+            sessile_cap(1.0, bad)
+        with pytest.raises(ValueError, match='contact angle'):
+            sessile_drop_profile(1.0, bad)

@@ -100,3 +100,98 @@ def rayleigh_taylor_growth_rate(k, g, rho_heavy, rho_light, mu_heavy, mu_light):
         if hi - lo < 1e-13 * hi:
             break
     return 0.5 * (lo + hi)
+
+
+def sessile_cap(area, theta):
+    r"""2D sessile drop without gravity: the circular cap of area A meeting the wall at
+    contact angle θ (radians, through the liquid), reference [D]:
+
+    .. math::
+
+        R = \sqrt{\frac{A}{\theta - \sin\theta\cos\theta}}, \qquad
+        w = 2R\sin\theta, \qquad h = R(1 - \cos\theta),
+
+    with w the wetted base (the chord on the wall) and h the height. Returns
+    ``{'R', 'w', 'h', 'yc'}``, yc = −R cos θ the circle centre's height above the wall.
+    """
+    if not 0 < theta < math.pi:
+        raise ValueError(f"mpsph: contact angle must be in (0, π) (got {theta!r})")
+    R = math.sqrt(area / (theta - math.sin(theta) * math.cos(theta)))
+    return {'R': R, 'w': 2 * R * math.sin(theta), 'h': R * (1 - math.cos(theta)),
+            'yc': -R * math.cos(theta)}
+
+
+def _young_laplace_2d(b, theta, lc2, n):
+    """RK4 in the tangent angle φ from the apex (φ = 0) to the wall (φ = θ): x, z (depth
+    below the apex) and the area, for apex curvature b and l_c² (inf: no gravity)."""
+    def rhs(phi, s):
+        k = b + (s[1] / lc2 if math.isfinite(lc2) else 0.0)
+        return np.array([math.cos(phi), math.sin(phi), 2 * s[0] * math.sin(phi)]) / k
+
+    s = np.zeros(3)
+    out = [s.copy()]
+    # steps clustered at the apex (φ ∝ i³), where a flat puddle's z(φ) is steep
+    grid = theta * (np.arange(n + 1) / n) ** 3
+    for i in range(n):
+        p, dphi = grid[i], grid[i + 1] - grid[i]
+        k1 = rhs(p, s)
+        k2 = rhs(p + dphi / 2, s + dphi / 2 * k1)
+        k3 = rhs(p + dphi / 2, s + dphi / 2 * k2)
+        k4 = rhs(p + dphi, s + dphi * k3)
+        s = s + dphi / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out.append(s.copy())
+    return np.array(out)
+
+
+def sessile_drop_profile(area, theta, capillary_length=math.inf, n=1000):
+    r"""2D sessile drop of area A and contact angle θ (radians) under gravity: the exact
+    Young–Laplace shape, integrated (not approximated) from the apex, reference [D].
+
+    With z the depth below the apex and φ the angle of the interface's tangent with
+    the wall, the pressure balance :math:`\sigma\kappa = \sigma b + \Delta\rho g z`
+    (b: apex curvature) gives, in φ as the independent variable,
+
+    .. math::
+
+        \frac{dx}{d\varphi} = \frac{\cos\varphi}{b + z/l_c^2}, \qquad
+        \frac{dz}{d\varphi} = \frac{\sin\varphi}{b + z/l_c^2}, \qquad
+        \frac{dA}{d\varphi} = 2x\frac{dz}{d\varphi}, \qquad
+        l_c = \sqrt{\sigma/(\Delta\rho g)},
+
+    from φ = 0 (apex, x = z = 0) to φ = θ (the wall, at z = h). b is found by
+    bisection (in log b) so that A(θ) equals ``area``; RK4 with ``n`` steps in φ,
+    clustered at the apex.
+    ``capillary_length`` = inf gives the circular cap of :func:`sessile_cap`; a large
+    puddle (A ≫ l_c²) tends to :math:`h_\infty = 2 l_c\sin(\theta/2)`.
+
+    Returns ``{'x', 'y', 'h', 'w', 'apex_curvature'}``: the right half of the profile
+    from the apex down to the wall (y = height above the wall), its height and the
+    wetted base width 2 x(θ).
+    """
+    if not 0 < theta < math.pi:
+        raise ValueError(f"mpsph: contact angle must be in (0, π) (got {theta!r})")
+    if area <= 0 or not capillary_length > 0:
+        raise ValueError("mpsph: area and capillary_length must be > 0")
+    lc2 = capillary_length ** 2
+
+    def area_of(b):
+        return _young_laplace_2d(b, theta, lc2, n)[-1, 2]
+
+    # no gravity: A(b) = A_cap/b² exactly; bracket around that and bisect in log b
+    b0 = math.sqrt((theta - math.sin(theta) * math.cos(theta)) / area)
+    lo, hi = math.log(b0) - 600.0, math.log(b0) + 1e-9
+    if area_of(math.exp(hi)) > area:
+        hi = math.log(b0) + 5.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if area_of(math.exp(mid)) > area:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo < 1e-13:
+            break
+    b = math.exp(0.5 * (lo + hi))
+    prof = _young_laplace_2d(b, theta, lc2, n)
+    h = float(prof[-1, 1])
+    return {'x': prof[:, 0], 'y': h - prof[:, 1], 'h': h, 'w': 2 * float(prof[-1, 0]),
+            'apex_curvature': b}

@@ -1,0 +1,307 @@
+"""Sessile drop on a wetting wall: contact angle, height and base against the exact shapes. (2 minutes)
+
+A 2D liquid drop, started as a half-disc of radius R0 on a wall at y = 0, relaxes to the
+prescribed contact angle θ_D (Olejnik & Pozorski 2020 contact-angle normal,
+:class:`mpsph.equations.wetting.ContactAngleNormal`) in a resolved gas, in a box periodic
+in x with a lid at the top. Without gravity (``--eo 0``, default) the equilibrium is the
+circular cap of the drop's area A (reference [D] in ``shared/reference``): R = √(A/(θ −
+sinθ cosθ)), base w = 2R sinθ, height h = R(1 − cosθ). With gravity (``--eo``, Eötvös
+number Eo = Δρ g d²/σ, d = 2 R0 the diameter of the half-disc of the drop's area) the
+equilibrium is the Young–Laplace shape, integrated from the apex
+(:func:`mpsph.reference.sessile_drop_profile`); Eo ≫ 1 tends to a puddle of height
+2 l_c sin(θ/2), l_c = √(σ/(Δρ g)).
+
+Metrics (:mod:`mpsph.postprocess.wetting`, on the c = 0.5 contour of the last output):
+the apparent contact angle from the circle fitted to the contour above the blending band
+(no gravity) and the local angles at both contact lines (quadratic fit of x(y) within
+2δ of the wall, extrapolated to it), the height (contour top) and base (distance between
+the contour's lowest points), against the exact values for the drop's final area
+Σ m/ρ (the weakly compressible liquid loses about (σ/R)/(ρ c0²) of its area to the
+Laplace pressure). With gravity: also the distance of the contour from the exact
+profile (max and r.m.s., over R0). Symmetry: the drop's centroid drift and the
+difference of its two local angles.
+
+The gas: the equilibrium shape does not depend on it without gravity (and only through
+Δρ with it); it sets how fast the drop gets there and damps it. Defaults: R0 = 1, σ = 1,
+ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.2, ρ_L/ρ_G = 10 and
+μ_L/μ_G = 10 (``--density-ratio``, ``--viscosity-ratio``), c0 = 10 × the larger of the
+capillary velocity √(σ/(ρ_L R0)) and √(g R0), the gas c0 × √(ρ_L/ρ_G) (equal stiffness),
+t_end = 20 √(ρ_L R0³/σ). ``--nx`` is R0/Δx.
+"""
+import math
+
+import numpy as np
+
+from mpsph.case import MpsphCase, subplots
+from mpsph.reference import sessile_cap, sessile_drop_profile
+from mpsph.schemes import plane_wall_geometry
+from mpsph.validate import ParameterError, check_positive, check_range
+
+N_OUTPUTS = 20
+
+
+class SessileDrop(MpsphCase):
+    case_name = 'sessile_drop'
+    title = 'Sessile drop: contact angle, height, base vs circular cap / Young-Laplace (2D)'
+    runtime = '2 minutes'
+    nx_default = 20
+    nx_help = 'particles per initial drop radius, R0/dx'
+    nx_range = (6, 400)
+    history_every = 50
+
+    def add_case_options(self, group):
+        group.add_argument('--theta', type=float, default=50.0,
+                           help='Prescribed contact angle θ_D in degrees, (0, 180).')
+        group.add_argument('--eo', type=float, default=0.0,
+                           help='Eötvös number Δρ g d²/σ (d = 2 R0), 0..1000 (0: no gravity).')
+        group.add_argument('--radius', type=float, default=1.0,
+                           help='Radius R0 of the initial half-disc.')
+        group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
+        group.add_argument('--rho-liquid', type=float, default=1.0, dest='rho_liquid',
+                           help='Liquid density ρ_L.')
+        group.add_argument('--ohnesorge', type=float, default=0.2,
+                           help='Oh = μ_L/√(ρ_L σ R0), 1e-3..10: sets μ_L.')
+        group.add_argument('--density-ratio', type=float, default=10.0, dest='density_ratio',
+                           help='ρ_L/ρ_G, 1..1e4.')
+        group.add_argument('--viscosity-ratio', type=float, default=10.0,
+                           dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4.')
+        group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
+                           help='Liquid c0 over max(√(σ/(ρ_L R0)), √(g R0)), 1..1000.')
+        group.add_argument('--c-ratio', type=float, default=None, dest='c_ratio',
+                           help='c0_gas / c0_liquid, 0.1..100 (default √(ρ_L/ρ_G)).')
+        group.add_argument('--wetting-width', type=float, default=None, dest='wetting_width',
+                           help='Blending width δ of the contact-angle normal in units '
+                                'of dx, (0, 2 hdx - 0.5] (default: that largest value).')
+        group.add_argument('--width', type=float, default=None,
+                           help='Box width (periodic; default: the equilibrium base + 3 R0, '
+                                'at least 4 R0).')
+        group.add_argument('--height', type=float, default=None,
+                           help='Box height (default: the taller of R0 and the equilibrium '
+                                'height, + 1.5 R0).')
+        group.add_argument('--substrate', choices=('slip', 'no_slip'), default='slip',
+                           help='Wall condition for the flow along the substrate (the '
+                                'equilibrium does not depend on it; a no-slip wall holds '
+                                'the contact line back).')
+        group.add_argument('--t-end', type=float, default=None, dest='t_end',
+                           help='End time (default 20 √(ρ_L R0³/σ)).')
+
+    def consume_case_options(self):
+        o = self.options
+        self.theta = check_range('theta', o.theta, lo=0.0, hi=180.0, lo_open=True,
+                                 hi_open=True)
+        self.eo = check_range('eo', o.eo, lo=0.0, hi=1e3)
+        self.R0 = check_positive('radius', o.radius)
+        self.sigma = check_positive('sigma', o.sigma)
+        self.rho_l = check_positive('rho_liquid', o.rho_liquid)
+        self.oh = check_range('ohnesorge', o.ohnesorge, lo=1e-3, hi=10.0)
+        self.ratio = check_range('density_ratio', o.density_ratio, lo=1.0, hi=1e4)
+        self.mu_ratio = check_range('viscosity_ratio', o.viscosity_ratio, lo=1e-2, hi=1e4)
+        self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
+        c_ratio = math.sqrt(self.ratio) if o.c_ratio is None else o.c_ratio
+        self.c_ratio = check_range('c_ratio', c_ratio, lo=0.1, hi=100.0)
+        self.substrate = o.substrate
+        self.wetting_width = (None if o.wetting_width is None else
+                              check_positive('wetting_width', o.wetting_width))
+        self.mu_l = self.oh * math.sqrt(self.rho_l * self.sigma * self.R0)
+        self.rho_g = self.rho_l / self.ratio
+        d = 2 * self.R0
+        self.g = self.eo * self.sigma / ((self.rho_l - self.rho_g) * d * d) if self.eo else 0.0
+        self.dx = self.R0 / self.nx
+        t_cap = math.sqrt(self.rho_l * self.R0 ** 3 / self.sigma)
+        self.t_end = 20 * t_cap if o.t_end is None else check_positive('t_end', o.t_end)
+        self.c0 = self.mach_factor * max(math.sqrt(self.sigma / (self.rho_l * self.R0)),
+                                         math.sqrt(self.g * self.R0))
+        ref = self.exact(0.5 * math.pi * self.R0 ** 2)
+        width = max(4 * self.R0, ref['w'] + 3 * self.R0) if o.width is None else o.width
+        height = max(self.R0, ref['h']) + 1.5 * self.R0 if o.height is None else o.height
+        # a whole number of spacings across the periodic box
+        self.width = self.dx * round(check_range('width', width, lo=2.5 * self.R0) / self.dx)
+        self.H = check_range('height', height, lo=1.5 * self.R0)
+        if self.width < ref['w'] + 4 * self.dx:
+            raise ParameterError(f"mpsph: width must exceed the equilibrium base "
+                                 f"{ref['w']:.3g} (got {self.width:g})")
+
+    def capillary_length(self):
+        return (math.sqrt(self.sigma / ((self.rho_l - self.rho_g) * self.g)) if self.g
+                else math.inf)
+
+    def exact(self, area, p=None):
+        """The exact equilibrium for area ``area``: circular cap or Young–Laplace."""
+        if p is None:
+            theta, lc = self.theta, self.capillary_length()
+        else:
+            theta = p['theta']
+            lc = p['capillary_length'] if p['eo'] > 0 else math.inf
+        if math.isinf(lc):
+            cap = sessile_cap(area, math.radians(theta))
+            t = np.linspace(0.0, math.radians(theta), 400)
+            x, y = cap['R'] * np.sin(t), cap['yc'] + cap['R'] * np.cos(t)
+            return dict(cap, x=x, y=y)
+        return sessile_drop_profile(area, math.radians(theta), lc)
+
+    def case_parameters(self):
+        return dict(nx=self.nx, theta=self.theta, eo=self.eo, radius=self.R0,
+                    sigma=self.sigma, rho_liquid=self.rho_l, mu_liquid=self.mu_l,
+                    ohnesorge=self.oh, density_ratio=self.ratio,
+                    viscosity_ratio=self.mu_ratio, g=self.g,
+                    capillary_length=self.capillary_length() if self.g else None,
+                    width=self.width, height=self.H, substrate=self.substrate,
+                    c0=self.c0, c_ratio=self.c_ratio,
+                    t_end=self.t_end, wetting_width=self.scheme.blending_width(),
+                    density=self.scheme.density, kernel=self.scheme.kernel,
+                    hdx=self.scheme.hdx)
+
+    # -- scheme and particles -----------------------------------------------
+    def create_scheme(self):
+        from mpsph.schemes import Phase, ThetaWCSPHScheme
+        return ThetaWCSPHScheme([Phase('liquid', 1, 1, 1), Phase('gas', 1, 1, 1)],
+                                walls=['substrate', 'lid'], dim=2)
+
+    def configure_scheme(self):
+        from mpsph.schemes import Phase
+        phases = [Phase('liquid', self.rho_l, self.mu_l, self.c0),
+                  Phase('gas', self.rho_g, self.mu_l / self.mu_ratio, self.c0 * self.c_ratio)]
+        times = list(np.linspace(self.t_end / N_OUTPUTS, self.t_end, N_OUTPUTS))
+        ww = None if self.wetting_width is None else self.wetting_width * self.dx
+        self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
+                              sigma={('liquid', 'gas'): self.sigma},
+                              contact_angle={'substrate': self.theta}, wetting_width=ww,
+                              slip_walls=['substrate'] if self.substrate == 'slip' else [],
+                              tf=self.t_end, pfreq=10 ** 9)
+        self.scheme.configure_solver(output_at_times=times)
+
+    def periodic_box(self):
+        return dict(xmin=0, xmax=self.width, periodic_in_x=True)
+
+    def create_particles(self):
+        dx = self.dx
+        layers = int(math.ceil(3 * self.scheme.hdx)) + 1
+        x, y = np.mgrid[dx / 2:self.width:dx, dx / 2 - layers * dx:self.H + layers * dx:dx]
+        x, y = x.ravel(), y.ravel()
+        fluid = (y > 0) & (y < self.H)
+        xc = 0.5 * self.width
+        drop = fluid & (np.hypot(x - xc, y) < self.R0)
+        # hydrostatic gas (zero at the lid), the liquid at the gas pressure at its
+        # base plus the half-disc's Laplace jump σ/R0 and its own hydrostatic gradient
+        p = self.rho_g * self.g * (self.H - y)
+        p_drop = (self.rho_g * self.g * self.H + self.sigma / self.R0 - self.rho_l * self.g * y)
+        p = np.where(drop, p_drop, p)
+        arrays = []
+        for name, sel in (('liquid', drop), ('gas', fluid & ~drop)):
+            rho = self.scheme.density_for_pressure(name, p[sel])
+            arrays.append(self.scheme.make_phase_array(name, x=x[sel], y=y[sel], rho=rho))
+        below = y < 0
+        z = np.zeros(np.count_nonzero(below))
+        normal, depth = plane_wall_geometry(x[below], y[below], z, (0, 0, 0), (0, 1, 0))
+        arrays.append(self.scheme.make_wall_array('substrate', x=x[below], y=y[below],
+                                                  normal=normal, depth=depth))
+        above = y > self.H
+        arrays.append(self.scheme.make_wall_array('lid', x=x[above], y=y[above]))
+        return arrays
+
+    # -- history and results ----------------------------------------------------
+    def extra_history(self, solver):
+        from mpsph.postprocess.interface import phase_statistics
+        liquid = self._history_arrays()[0]
+        if liquid.gpu is not None:
+            liquid.gpu.pull('rho')
+        st = phase_statistics(liquid)
+        return {'xc': st['xc'], 'yc': st['yc'], 'area': st['area']}
+
+    def shape_series(self, p):
+        """Contact angles, height and base at every output: a list of dicts with 't'."""
+        from mpsph.postprocess.interface import contour_time_series
+        from mpsph.postprocess.wetting import (circle_fit_angle, contact_line_angles,
+                                               drop_contour, height_and_base)
+        dx = p['radius'] / p['nx']
+        band = p['wetting_width']
+        series = []
+        for t, lines in contour_time_series(self.output_files, ('liquid', 'gas'),
+                                            (0, p['width']), (0, p['height']), dx,
+                                            periodic=(True, False)):
+            line = drop_contour(lines)
+            h, base = height_and_base(line)
+            s = {'t': t, 'line': line, 'height': h, 'base': base}
+            s.update(contact_line_angles(line, 2 * band, 0.5 * p['width']))
+            try:
+                fit = circle_fit_angle(line, band)
+                s.update(theta_fit=fit['theta'], base_fit=fit['base'], R_fit=fit['R'])
+            except ValueError:
+                pass
+            series.append(s)
+        return series
+
+    def evaluate(self, run, last):
+        from mpsph.postprocess.interface import phase_statistics
+        from mpsph.postprocess.wetting import profile_distance
+        p = run['parameters']
+        shapes = self.shape_series(p)
+        fin = shapes[-1]
+        area = phase_statistics(last['arrays']['liquid'])['area']
+        ref = self.exact(area, p)
+        theta = p['theta']
+        R0 = p['radius']
+        hist = run['history']
+        xc = np.array([r['xc'] for r in hist])
+        metrics = {
+            'theta_fit': fin.get('theta_fit', float('nan')),
+            'theta_left': fin['theta_left'], 'theta_right': fin['theta_right'],
+            'height': fin['height'], 'base': fin['base'],
+            'base_fit': fin.get('base_fit', float('nan')),
+            'area': area, 'area_change': area / hist[0]['area'] - 1.0,
+            'centroid_drift': float(np.max(np.abs(xc - 0.5 * p['width'])) / R0),
+            'angle_asymmetry': abs(fin['theta_left'] - fin['theta_right']),
+            'umax_end': hist[-1]['umax'],
+            't_shape': [s['t'] for s in shapes],
+            'theta_fit_t': [s.get('theta_fit', float('nan')) for s in shapes],
+            'theta_left_t': [s['theta_left'] for s in shapes],
+            'theta_right_t': [s['theta_right'] for s in shapes],
+            'height_t': [s['height'] for s in shapes],
+        }
+        theta_local = 0.5 * (fin['theta_left'] + fin['theta_right'])
+        metrics['theta_local'] = theta_local
+        reference = {'theta': theta, 'height': ref['h'], 'base': ref['w']}
+        errors = {'height': abs(fin['height'] - ref['h']) / ref['h'],
+                  'base': abs(fin['base'] - ref['w']) / ref['w'],
+                  'theta_local': abs(theta_local - theta) / theta}
+        metrics['theta_local_error_deg'] = theta_local - theta
+        if p['eo'] == 0:
+            errors['theta_fit'] = abs(metrics['theta_fit'] - theta) / theta
+            metrics['theta_fit_error_deg'] = metrics['theta_fit'] - theta
+        x_mid = 0.5 * (np.nanmin(fin['line'][:, 0]) + np.nanmax(fin['line'][:, 0]))
+        dist = profile_distance(fin['line'], ref['x'], ref['y'], x_mid, y_min=0.0)
+        metrics['profile_distance_max'] = float(dist.max() / R0)
+        metrics['profile_distance_rms'] = float(np.sqrt(np.mean(dist ** 2)) / R0)
+        errors['profile'] = metrics['profile_distance_rms']
+        self._plot(shapes, ref, x_mid, p)
+        return metrics, reference, errors
+
+    def _plot(self, shapes, ref, x_mid, p):
+        fig, ax = subplots(1, 2, figsize=(12, 4.2))
+        from mpsph.postprocess.interface import snapshots
+        for s in snapshots(shapes, 4):
+            ax[0].plot(s['line'][:, 0], s['line'][:, 1], lw=1, label=f"SPH t = {s['t']:.3g}")
+        ax[0].plot(x_mid + ref['x'], ref['y'], 'k--', lw=1,
+                   label='exact (cap)' if p['eo'] == 0 else 'exact (Young–Laplace)')
+        ax[0].plot(x_mid - ref['x'], ref['y'], 'k--', lw=1)
+        ax[0].set_aspect('equal')
+        ax[0].set_xlabel('x')
+        ax[0].set_ylabel('y')
+        ax[0].legend(fontsize=7)
+        t = [s['t'] for s in shapes]
+        for key, lab in (('theta_fit', 'circle fit'), ('theta_left', 'left contact line'),
+                         ('theta_right', 'right contact line')):
+            ax[1].plot(t, [s.get(key, np.nan) for s in shapes], label=lab)
+        ax[1].axhline(p['theta'], color='k', ls='--', lw=1, label='θ_D')
+        ax[1].set_xlabel('t')
+        ax[1].set_ylabel('contact angle [deg]')
+        ax[1].legend(fontsize=7)
+        self.save_figure(fig)
+
+
+App = SessileDrop
+
+if __name__ == '__main__':
+    app = App()
+    app.run()
+    app.post_process(app.info_filename)

@@ -1,0 +1,111 @@
+r"""Drop-on-wall metrics from the c = 0.5 contour: contact angles, contact lines, height, base.
+
+Conventions: the wall is the line y = ``y_wall`` with the liquid above it; angles are
+measured through the liquid, in degrees.
+
+- **Apparent angle** (:func:`circle_fit_angle`): the algebraic (Kåsa) least-squares circle
+  through the contour points higher than ``y_cut`` above the wall (outside the band where
+  the contact-angle model turns the normal); the circle meets the wall at
+  :math:`\cos\theta = -(y_c - y_w)/R`. The equilibrium shape without gravity is a circle,
+  so this is the macroscopic contact angle of a sessile drop.
+- **Local angles** (:func:`contact_line_angles`): on each side, quadratics x(s), y(s) in
+  the arc length through the contour points less than ``band`` above the wall,
+  extrapolated to the wall: the contact-line position and the angle of the tangent,
+  :math:`\theta = \operatorname{atan2}(y', \mp x')` (right/left contact line). These
+  follow a moving drop's advancing and receding angles.
+"""
+import math
+
+import numpy as np
+
+
+def fit_circle(points):
+    """Least-squares circle (Kåsa) through ``points`` (N, 2): ``(xc, yc, R)``."""
+    x, y = points[:, 0], points[:, 1]
+    A = np.c_[2 * x, 2 * y, np.ones_like(x)]
+    sol, *_ = np.linalg.lstsq(A, x * x + y * y, rcond=None)
+    xc, yc, c = sol
+    return float(xc), float(yc), float(math.sqrt(c + xc * xc + yc * yc))
+
+
+def drop_contour(lines):
+    """The drop's part of the contour: the longest line, as (N, 2) points."""
+    if not lines:
+        raise ValueError('mpsph: no c = 0.5 contour: no drop in the grid')
+    return max(lines, key=len)
+
+
+def circle_fit_angle(line, y_cut, y_wall=0.0):
+    """Apparent contact angle of ``line`` from the circle through its points above
+    ``y_wall + y_cut``: ``{'theta', 'R', 'xc', 'yc', 'base'}`` (base: the chord the circle
+    cuts on the wall)."""
+    pts = line[line[:, 1] > y_wall + y_cut]
+    if len(pts) < 5:
+        raise ValueError('mpsph: too few contour points above the wall band to fit a circle')
+    xc, yc, R = fit_circle(pts)
+    c = -(yc - y_wall) / R
+    theta = math.degrees(math.acos(max(-1.0, min(1.0, c))))
+    base = 2 * math.sqrt(max(R * R - (yc - y_wall) ** 2, 0.0))
+    return {'theta': theta, 'R': R, 'xc': xc, 'yc': yc, 'base': base}
+
+
+def contact_line_angles(line, band, x_mid, y_wall=0.0):
+    """Contact-line positions and local angles on both sides of ``x_mid``:
+    ``{'x_left', 'x_right', 'theta_left', 'theta_right'}`` (NaN where a side has fewer
+    than 4 points in the band).
+
+    On each side the contour points less than ``band`` above the wall, ordered by
+    height, are fitted by quadratics x(s), y(s) in their arc length s (any orientation,
+    also past the vertical for θ > 90°) and extrapolated to y = y_wall; the tangent
+    (x', y') there gives θ = atan2(y', ∓x') for the right/left contact line."""
+    out = {}
+    near = line[line[:, 1] - y_wall < band]
+    for side, sel, sign in (('left', near[:, 0] < x_mid, 1.0),
+                            ('right', near[:, 0] >= x_mid, -1.0)):
+        p = near[sel]
+        p = p[np.argsort(p[:, 1])]
+        if len(p) < 4 or np.ptp(p[:, 1]) < 1e-3 * band:
+            out[f'x_{side}'] = out[f'theta_{side}'] = float('nan')
+            continue
+        arc = np.r_[0.0, np.cumsum(np.hypot(*np.diff(p, axis=0).T))]
+        cx = np.polyfit(arc, p[:, 0], 2)
+        cy = np.polyfit(arc, p[:, 1] - y_wall, 2)
+        # the root of y(s) = 0 nearest the lowest point
+        roots = np.roots(cy)
+        roots = roots[np.isreal(roots)].real
+        s0 = roots[np.argmin(np.abs(roots))] if len(roots) else 0.0
+        dx, dy = np.polyval(np.polyder(cx), s0), np.polyval(np.polyder(cy), s0)
+        out[f'x_{side}'] = float(np.polyval(cx, s0))
+        out[f'theta_{side}'] = math.degrees(math.atan2(dy, sign * dx))
+    return out
+
+
+def height_and_base(line, y_wall=0.0):
+    """Height of the contour's top above the wall, and the base: the distance between
+    the lowest contour points left and right of the top."""
+    top = int(np.argmax(line[:, 1]))
+    x_top = line[top, 0]
+    h = float(line[top, 1] - y_wall)
+    left, right = line[line[:, 0] < x_top], line[line[:, 0] >= x_top]
+    if not len(left) or not len(right):
+        return h, float('nan')
+    xl = left[np.argmin(left[:, 1]), 0]
+    xr = right[np.argmin(right[:, 1]), 0]
+    return h, float(xr - xl)
+
+
+def profile_distance(line, x_prof, y_prof, x_mid, y_min=0.0):
+    """Distances from the contour points higher than ``y_min`` to the exact profile
+    (its right half ``x_prof, y_prof`` about ``x_mid``, mirrored for the left half):
+    an array, one per point."""
+    px = np.r_[-x_prof[::-1], x_prof[1:]] + x_mid
+    py = np.r_[y_prof[::-1], y_prof[1:]]
+    seg0 = np.c_[px[:-1], py[:-1]]
+    seg = np.c_[px[1:], py[1:]] - seg0
+    pts = line[line[:, 1] > y_min]
+    d = np.empty(len(pts))
+    L2 = np.maximum(np.sum(seg * seg, axis=1), 1e-300)
+    for i, q in enumerate(pts):
+        t = np.clip(np.sum((q - seg0) * seg, axis=1) / L2, 0.0, 1.0)
+        d[i] = np.min(np.hypot(*(seg0 + t[:, None] * seg - q).T))
+    return d

@@ -1,0 +1,53 @@
+"""Contact-angle metrics on synthetic contours (exact circles, tilted lines)."""
+import math
+
+import numpy as np
+import pytest
+
+from mpsph.postprocess.wetting import (circle_fit_angle, contact_line_angles, fit_circle,
+                                       height_and_base, profile_distance)
+from mpsph.reference import sessile_cap
+
+
+def cap_line(theta_deg, area=1.5, xc=2.0, n=400):
+    cap = sessile_cap(area, math.radians(theta_deg))
+    t = np.linspace(-math.radians(theta_deg), math.radians(theta_deg), n)
+    return np.c_[xc + cap['R'] * np.sin(t), cap['yc'] + cap['R'] * np.cos(t)], cap
+
+
+def test_fit_circle_is_exact_on_a_circle():
+    t = np.linspace(0, 2, 50)
+    xc, yc, R = fit_circle(np.c_[1 + 0.7 * np.cos(t), -2 + 0.7 * np.sin(t)])
+    assert (xc, yc, R) == pytest.approx((1, -2, 0.7), abs=1e-12)
+
+
+@pytest.mark.parametrize('theta', [20.0, 50.0, 90.0, 150.0])
+def test_angles_height_and_base_of_exact_caps(theta):
+    line, cap = cap_line(theta)
+    fit = circle_fit_angle(line, y_cut=0.05)
+    assert fit['theta'] == pytest.approx(theta, abs=1e-8)
+    assert fit['base'] == pytest.approx(cap['w'], rel=1e-8)
+    loc = contact_line_angles(line, band=0.1 * cap['h'], x_mid=2.0)
+    # quadratics in the arc length over a tenth of the height: measured ≤ 0.07°
+    assert loc['theta_left'] == pytest.approx(theta, abs=0.1)
+    assert loc['theta_right'] == pytest.approx(theta, abs=0.1)
+    assert loc['x_right'] - loc['x_left'] == pytest.approx(cap['w'], rel=1e-3)
+    h, base = height_and_base(line)
+    assert h == pytest.approx(cap['h'], rel=1e-4)
+    assert base == pytest.approx(cap['w'], rel=1e-6)
+    d = profile_distance(line[::7], cap['R'] * np.sin(np.linspace(0, math.radians(theta), 300)),
+                         cap['yc'] + cap['R'] * np.cos(np.linspace(0, math.radians(theta), 300)),
+                         2.0)
+    assert d.max() < 1e-3 * cap['R']
+
+
+def test_local_angles_of_straight_tilted_contact_lines():
+    # a trapezoid-like drop: left edge at 70° through the liquid, right at 120°
+    y = np.linspace(0, 0.3, 30)
+    left = np.c_[1.0 + y / math.tan(math.radians(70)), y]
+    right = np.c_[3.0 - y / math.tan(math.radians(120)), y]
+    line = np.r_[left, right[::-1]]
+    loc = contact_line_angles(line, band=0.31, x_mid=2.0)
+    assert loc['theta_left'] == pytest.approx(70.0, abs=1e-8)
+    assert loc['theta_right'] == pytest.approx(120.0, abs=1e-8)
+    assert (loc['x_left'], loc['x_right']) == pytest.approx((1.0, 3.0), abs=1e-10)
