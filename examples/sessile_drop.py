@@ -48,9 +48,13 @@ class SessileDrop(MpsphCase):
     nx_help = 'particles per initial drop radius, R0/dx'
     nx_range = (6, 400)
     history_every = 50
+    # defaults a subclass may change (one place)
+    defaults = dict(theta=50.0, ohnesorge=0.2, density_ratio=10.0, viscosity_ratio=10.0,
+                    substrate='slip')
 
     def add_case_options(self, group):
-        group.add_argument('--theta', type=float, default=50.0,
+        d = self.defaults
+        group.add_argument('--theta', type=float, default=d['theta'],
                            help='Prescribed contact angle θ_D in degrees, (0, 180).')
         group.add_argument('--eo', type=float, default=0.0,
                            help='Eötvös number Δρ g d²/σ (d = 2 R0), 0..1000 (0: no gravity).')
@@ -59,11 +63,12 @@ class SessileDrop(MpsphCase):
         group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
         group.add_argument('--rho-liquid', type=float, default=1.0, dest='rho_liquid',
                            help='Liquid density ρ_L.')
-        group.add_argument('--ohnesorge', type=float, default=0.2,
+        group.add_argument('--ohnesorge', type=float, default=d['ohnesorge'],
                            help='Oh = μ_L/√(ρ_L σ R0), 1e-3..10: sets μ_L.')
-        group.add_argument('--density-ratio', type=float, default=10.0, dest='density_ratio',
+        group.add_argument('--density-ratio', type=float, default=d['density_ratio'],
+                           dest='density_ratio',
                            help='ρ_L/ρ_G, 1..1e4.')
-        group.add_argument('--viscosity-ratio', type=float, default=10.0,
+        group.add_argument('--viscosity-ratio', type=float, default=d['viscosity_ratio'],
                            dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4.')
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='Liquid c0 over max(√(σ/(ρ_L R0)), √(g R0)), 1..1000.')
@@ -78,7 +83,7 @@ class SessileDrop(MpsphCase):
         group.add_argument('--height', type=float, default=None,
                            help='Box height (default: the taller of R0 and the equilibrium '
                                 'height, + 1.5 R0).')
-        group.add_argument('--substrate', choices=('slip', 'no_slip'), default='slip',
+        group.add_argument('--substrate', choices=('slip', 'no_slip'), default=d['substrate'],
                            help='Wall condition for the flow along the substrate (the '
                                 'equilibrium does not depend on it; a no-slip wall holds '
                                 'the contact line back).')
@@ -164,6 +169,7 @@ class SessileDrop(MpsphCase):
         times = list(np.linspace(self.t_end / N_OUTPUTS, self.t_end, N_OUTPUTS))
         ww = None if self.wetting_width is None else self.wetting_width * self.dx
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
+                              pressure_gradient=self.pressure_gradient(),
                               sigma={('liquid', 'gas'): self.sigma},
                               contact_angle={'substrate': self.theta}, wetting_width=ww,
                               slip_walls=['substrate'] if self.substrate == 'slip' else [],
@@ -189,7 +195,8 @@ class SessileDrop(MpsphCase):
         arrays = []
         for name, sel in (('liquid', drop), ('gas', fluid & ~drop)):
             rho = self.scheme.density_for_pressure(name, p[sel])
-            arrays.append(self.scheme.make_phase_array(name, x=x[sel], y=y[sel], rho=rho))
+            arrays.append(self.scheme.make_phase_array(
+                name, x=x[sel], y=y[sel], rho=rho, **self.initial_velocity(name, y[sel])))
         below = y < 0
         z = np.zeros(np.count_nonzero(below))
         normal, depth = plane_wall_geometry(x[below], y[below], z, (0, 0, 0), (0, 1, 0))
@@ -199,6 +206,14 @@ class SessileDrop(MpsphCase):
         arrays.append(self.scheme.make_wall_array('lid', x=x[above], y=y[above]))
         return arrays
 
+    def pressure_gradient(self):
+        """Driving force per unit volume (fx, fy, fz): none."""
+        return (0.0, 0.0, 0.0)
+
+    def initial_velocity(self, name, y):
+        """Initial velocity components of phase ``name`` at heights ``y`` (at rest)."""
+        return {}
+
     # -- history and results ----------------------------------------------------
     def extra_history(self, solver):
         from mpsph.postprocess.interface import phase_statistics
@@ -206,7 +221,7 @@ class SessileDrop(MpsphCase):
         if liquid.gpu is not None:
             liquid.gpu.pull('rho')
         st = phase_statistics(liquid)
-        return {'xc': st['xc'], 'yc': st['yc'], 'area': st['area']}
+        return {'xc': st['xc'], 'yc': st['yc'], 'uc': st['uc'], 'area': st['area']}
 
     def shape_series(self, p):
         """Contact angles, height and base at every output: a list of dicts with 't'."""

@@ -132,6 +132,10 @@ class ThetaWCSPHScheme(Scheme):
         leaves the kernel support).
     gravity : tuple
         Body acceleration (gx, gy, gz).
+    pressure_gradient : tuple
+        A uniform driving force per unit volume (fx, fy, fz), i.e. −∇p of a
+        mean pressure gradient across a periodic box: phase k is accelerated by
+        f/ρ0_k (a channel flow driven at equal pressure drop in every phase).
     density : str
         'summation' (Θ, default), 'continuity' (+ δ-SPH) or 'mass'
         (plain Σ m_b W_ab, kept only to show where it fails).
@@ -161,7 +165,8 @@ class ThetaWCSPHScheme(Scheme):
     name = 'theta_wcsph'
 
     def __init__(self, phases, walls=(), dim=2, dx=None, sigma=None, slip_walls=(),
-                 gravity=(0.0, 0.0, 0.0), density='summation', delta=0.1,
+                 gravity=(0.0, 0.0, 0.0), pressure_gradient=(0.0, 0.0, 0.0),
+                 density='summation', delta=0.1,
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
@@ -172,6 +177,7 @@ class ThetaWCSPHScheme(Scheme):
         self.dx = dx
         self.sigma = dict(sigma or {})
         self.gravity = tuple(gravity)
+        self.pressure_gradient = tuple(pressure_gradient)
         self.density = density
         self.delta = delta
         self.p_b = p_b
@@ -219,6 +225,10 @@ class ThetaWCSPHScheme(Scheme):
             raise ParameterError("mpsph: 'gravity' must be (gx, gy, gz)")
         for i, g in enumerate(self.gravity):
             check_range(f'gravity[{i}]', g)
+        if len(self.pressure_gradient) != 3:
+            raise ParameterError("mpsph: 'pressure_gradient' must be (fx, fy, fz)")
+        for i, f in enumerate(self.pressure_gradient):
+            check_range(f'pressure_gradient[{i}]', f)
         self.interface = None
         active = {}
         for key, value in self.sigma.items():
@@ -292,7 +302,9 @@ class ThetaWCSPHScheme(Scheme):
         nu = max(p.nu for p in self.phases)
         if nu > 0:
             lim['viscous'] = 0.125 * h * h / nu
-        g = math.sqrt(sum(gi * gi for gi in self.gravity))
+        g = max(math.sqrt(sum((gi + fi / p.rho0) ** 2 for gi, fi in
+                              zip(self.gravity, self.pressure_gradient)))
+                for p in self.phases)
         if g > 0:
             lim['body_force'] = 0.25 * math.sqrt(h / g)
         if self.interface is not None:
@@ -539,9 +551,10 @@ class ThetaWCSPHScheme(Scheme):
                     rho_mean = ph.rho0
                 g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
                                           rho_mean=rho_mean))
-            if gx or gy or gz:
-                g3.append(BodyAcceleration(dest=name, sources=None,
-                                           gx=gx, gy=gy, gz=gz))
+            ax, ay, az = (gi + fi / ph.rho0 for gi, fi in
+                          zip(self.gravity, self.pressure_gradient))
+            if ax or ay or az:
+                g3.append(BodyAcceleration(dest=name, sources=None, gx=ax, gy=ay, gz=az))
         groups.append(Group(equations=g3, name='forces'))
         return groups
 

@@ -12,7 +12,8 @@ SMALL = {'static_drop': ['--nx', '6'], 'squircle': ['--nx', '8'],
          'layered_poiseuille': ['--nx', '8'], 'hydrostatic_tank': ['--nx', '8'],
          'cavity': ['--nx', '10'], 'heated_cavity': ['--nx', '10'],
          'rising_bubble': ['--nx', '10'], 'rayleigh_taylor': ['--nx', '8'],
-         'coalescing_bubbles': ['--nx', '10']}
+         'coalescing_bubbles': ['--nx', '10'], 'sessile_drop': ['--nx', '8'],
+         'droplet_in_airflow': ['--nx', '6']}
 KEYS = {'case', 'parameters', 'particles', 'steps', 'wall_time_s', 'backend',
         'metrics', 'reference', 'errors'}
 
@@ -43,7 +44,8 @@ def test_case_runs_on_openmp(name, tmp_path):
 VARIANTS = [('static_drop', ['--density', 'continuity']),
             ('hydrostatic_tank', ['--pressure-form', 'density_weighted']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
-            ('heated_cavity', ['--ga', '0.2']), ('rayleigh_taylor', ['--linear'])]
+            ('heated_cavity', ['--ga', '0.2']), ('rayleigh_taylor', ['--linear']),
+            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip'])]
 
 
 @pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--walls', 'ghost', '--correction',
@@ -85,7 +87,8 @@ def real_sorted(pa):
 @pytest.mark.parametrize('case, args, names', [
     ('static_drop', ['--nx', '6', '--max-steps', '50'], ('drop', 'matrix')),
     ('cavity', ['--nx', '10', '--max-steps', '20'], ('fluid',)),
-    ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid'))])
+    ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
+    ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas'))])
 def test_opencl_matches_openmp(case, args, names, tmp_path):
     """Same particles, double precision: fields agree to <= 1e-8 after 50 steps (static
     drop, WCSPH; rising bubble: gravity, slip and no-slip walls, 10:1) and 20 steps
