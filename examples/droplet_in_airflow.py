@@ -75,13 +75,50 @@ class DropletInAirflow(SessileDrop):
             return {}
         return {'u': 4.0 * self.U * y * (self.H - y) / self.H ** 2}
 
+    def shape_series(self, p):
+        """As the sessile drop's, with the particles first shifted (periodically) to
+        put the drop's centroid mid-box and the contour shifted back after: the drop
+        may cross the periodic boundary. Positions are unwrapped over time."""
+        from mpsph.postprocess.interface import interface_lines
+        from mpsph.postprocess.output import load_step, output_steps
+        from mpsph.postprocess.wetting import (contact_line_angles, drop_contour,
+                                               height_and_base, periodic_centroid)
+        L, dx, band = p['width'], p['radius'] / p['nx'], p['wetting_width']
+        series, prev = [], None
+        for _, files in output_steps(self.output_files).items():
+            data = load_step(files)
+            arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
+            liq = arrays[0]
+            real = liq.tag == 0
+            xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
+            if prev is not None:        # unwrap: the drop moves less than L/2 per output
+                xc += L * round((prev - xc) / L)
+            prev = xc
+            shift = xc - 0.5 * L
+            for pa in arrays:
+                pa.x[:] = np.mod(pa.x - shift, L)
+            _, _, _, lines = interface_lines(arrays, 'color', (0, L), (0, p['height']), dx,
+                                             periodic=(True, False))
+            line = drop_contour(lines)
+            h, base = height_and_base(line)
+            s = {'t': float(data['solver_data']['t']), 'height': h, 'base': base,
+                 'line': line + [shift, 0.0]}
+            loc = contact_line_angles(line, 2 * band, 0.5 * L)
+            loc['x_left'] += shift
+            loc['x_right'] += shift
+            s.update(loc)
+            series.append(s)
+        return series
+
     def evaluate(self, run, last):
+        from mpsph.postprocess.wetting import unwrap_periodic
         p = run['parameters']
         shapes = self.shape_series(p)
         hist = run['history']
         t = [r['t'] for r in hist]
+        xc = unwrap_periodic([r['xc'] for r in hist], p['width'])
         metrics = {
-            't': t, 'x_c': [r['xc'] for r in hist], 'u_c': [r['uc'] for r in hist],
+            't': t, 'x_c': xc.tolist(), 'u_c': [r['uc'] for r in hist],
             'y_c': [r['yc'] for r in hist],
             'area_change': hist[-1]['area'] / hist[0]['area'] - 1.0,
             't_shape': [s['t'] for s in shapes],
@@ -90,7 +127,7 @@ class DropletInAirflow(SessileDrop):
             'theta_receding': [s['theta_left'] for s in shapes],
             'theta_advancing': [s['theta_right'] for s in shapes],
             'height_t': [s['height'] for s in shapes],
-            'u_c_end': hist[-1]['uc'], 'x_c_travel': hist[-1]['xc'] - hist[0]['xc'],
+            'u_c_end': hist[-1]['uc'], 'x_c_travel': float(xc[-1] - xc[0]),
             'theta_advancing_end': shapes[-1]['theta_right'],
             'theta_receding_end': shapes[-1]['theta_left'],
             'on_wall_end': bool(np.isfinite(shapes[-1]['x_left'])),
@@ -104,7 +141,8 @@ class DropletInAirflow(SessileDrop):
         fig, ax = subplots(1, 3, figsize=(16, 4.2))
         for s in snapshots(shapes, 5):
             ax[0].plot(s['line'][:, 0], s['line'][:, 1], lw=1, label=f"t = {s['t']:.3g}")
-        ax[0].set_xlim(0, p['width'])
+        ax[0].set_xlim(m['x_c'][0] - 0.5 * p['width'],
+                       max(s['line'][:, 0].max() for s in shapes) + 0.5)
         ax[0].set_ylim(0, p['height'])
         ax[0].set_aspect('equal')
         ax[0].set_title(f"θ_D = {p['theta']:g}°, Ca = {p['ca']:g}: shape sequence")

@@ -23,7 +23,8 @@ difference of its two local angles.
 
 The gas: the equilibrium shape does not depend on it without gravity (and only through
 Δρ with it); it sets how fast the drop gets there and damps it. Defaults: R0 = 1, σ = 1,
-ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.2, ρ_L/ρ_G = 10 and
+ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:
+at Oh = 0.2 the drop still rocks at t = 20), ρ_L/ρ_G = 10 and
 μ_L/μ_G = 10 (``--density-ratio``, ``--viscosity-ratio``), c0 = 10 × the larger of the
 capillary velocity √(σ/(ρ_L R0)) and √(g R0), the gas c0 × √(ρ_L/ρ_G) (equal stiffness),
 t_end = 20 √(ρ_L R0³/σ). ``--nx`` is R0/Δx.
@@ -49,7 +50,7 @@ class SessileDrop(MpsphCase):
     nx_range = (6, 400)
     history_every = 50
     # defaults a subclass may change (one place)
-    defaults = dict(theta=50.0, ohnesorge=0.2, density_ratio=10.0, viscosity_ratio=10.0,
+    defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
                     substrate='slip')
 
     def add_case_options(self, group):
@@ -220,8 +221,11 @@ class SessileDrop(MpsphCase):
         liquid = self._history_arrays()[0]
         if liquid.gpu is not None:
             liquid.gpu.pull('rho')
+        from mpsph.postprocess.wetting import periodic_centroid
         st = phase_statistics(liquid)
-        return {'xc': st['xc'], 'yc': st['yc'], 'uc': st['uc'], 'area': st['area']}
+        real = liquid.tag == 0
+        xc = periodic_centroid(liquid.x[real], liquid.m[real] / liquid.rho[real], self.width)
+        return {'xc': xc, 'yc': st['yc'], 'uc': st['uc'], 'area': st['area']}
 
     def shape_series(self, p):
         """Contact angles, height and base at every output: a list of dicts with 't'."""

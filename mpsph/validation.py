@@ -69,11 +69,20 @@ PLAN = {
                                         'spike_tip_t5', 'bubble_tip_t5', 'S_t5']),
     'coalescing_bubbles': ([('Eo 16, Mo 2e-4, 1000:1', [])], [20, 40, 60],
                            ['t_merge', 'area_change']),
+    'sessile_drop': ([(f'theta {t}', ['--theta', str(t)]) for t in (30, 50, 90, 150)] +
+                     [(f'theta 50, Eo {eo}', ['--eo', str(eo)]) for eo in (1, 10, 50)],
+                     [10, 20, 40], ['theta_fit_error_deg', 'theta_local_error_deg', 'height',
+                                    'base', 'profile']),
+    'droplet_in_airflow': ([(f'theta {t}, Ca 1, 1000:1', ['--theta', str(t)])
+                            for t in (30, 150)], [8, 12, 16],
+                           ['x_c_travel', 'u_c_end', 'theta_advancing_end',
+                            'theta_receding_end', 'area_change']),
 }
 QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille': [10, 20],
             'hydrostatic_tank': [10, 20], 'cavity': [25, 50], 'heated_cavity': [20, 40],
             'rising_bubble': [20, 40], 'rayleigh_taylor': [32, 64],
-            'coalescing_bubbles': [20, 40]}
+            'coalescing_bubbles': [20, 40], 'sessile_drop': [10, 20],
+            'droplet_in_airflow': [8, 12]}
 # ~1 h or more on one core each; not in the default plan (run them alone into
 # run_dir(...) of --work, then `mpsph validate --cases ... --reprocess` reports them)
 SKIP = {('static_drop', 'ratio 1000', 40),
@@ -85,8 +94,12 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('rising_bubble', 'Hysing 1, continuity', 80),
         ('rising_bubble', 'Hysing 1, no CSF density scaling', 80),
         ('rising_bubble', 'Bhaga C 1000:1', 80), ('rising_bubble', 'Bhaga A 1000:1', 80),
-        ('rising_bubble', 'Bhaga B 1000:1', 80), ('rising_bubble', 'Bhaga D 1000:1', 80)}
-WALL_ARRAYS = ('wall', 'hot', 'cold', 'side')
+        ('rising_bubble', 'Bhaga B 1000:1', 80), ('rising_bubble', 'Bhaga D 1000:1', 80)} | {
+        ('sessile_drop', v, 40) for v in ('theta 30', 'theta 90', 'theta 150',
+                                          'theta 50, Eo 1', 'theta 50, Eo 10',
+                                          'theta 50, Eo 50')} | {
+        ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
+WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
 
 def run_dir(case, nx, extra, workdir):

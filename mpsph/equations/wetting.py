@@ -147,3 +147,40 @@ class ContactAngleNormal(Equation):
                 d_nhx[d_idx] = mx / mm
                 d_nhy[d_idx] = my / mm
                 d_nhz[d_idx] = mz / mm
+
+
+class WallColorExtrapolation(Equation):
+    r"""**Colour of a wetting wall's dummy particles, extrapolated from the fluid**
+
+    As the wall velocity and pressure of [Adami2012]_ (Shepard average over the fluid
+    neighbours), for the colour:
+
+    .. math::
+
+        c_w = \frac{\sum_f c_f W_{wf}}{\sum_f W_{wf}} \quad (\textstyle\sum_f W_{wf}
+        > 0), \qquad c_w = 0 \ \text{otherwise}.
+
+    With it the colour gradient of a fluid particle beside the wall is summed over a
+    full kernel support (fluid and wall), and the wall particles get a normal of
+    their own, which :class:`ContactAngleNormal` turns to the contact angle (α = 1
+    inside the wall): the curvature −∇·n̂ of the particles at the wall then sees
+    the prescribed angle on the wall side instead of a truncated sum. For θ_D = 90°
+    the wall colour is the fluid's mirror image, so a half-disc on the wall is the
+    same equilibrium as a full drop.
+
+    .. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, J. Comput. Phys. 231 (2012) 7057.
+
+    Properties: ``d_color``, ``d_cww``, ``s_color``.
+    """
+
+    def initialize(self, d_idx, d_color, d_cww):
+        d_color[d_idx] = 0.0
+        d_cww[d_idx] = 0.0
+
+    def loop(self, d_idx, d_color, d_cww, s_idx, s_color, WIJ):
+        d_color[d_idx] += s_color[s_idx] * WIJ
+        d_cww[d_idx] += WIJ
+
+    def post_loop(self, d_idx, d_color, d_cww):
+        if d_cww[d_idx] > 1e-12:
+            d_color[d_idx] /= d_cww[d_idx]

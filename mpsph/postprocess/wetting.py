@@ -109,3 +109,18 @@ def profile_distance(line, x_prof, y_prof, x_mid, y_min=0.0):
         t = np.clip(np.sum((q - seg0) * seg, axis=1) / L2, 0.0, 1.0)
         d[i] = np.min(np.hypot(*(seg0 + t[:, None] * seg - q).T))
     return d
+
+
+def periodic_centroid(x, weights, length, origin=0.0):
+    """Weighted mean of ``x`` on a periodic line of period ``length`` (the circular
+    mean: right for a drop that straddles the periodic boundary), in [origin,
+    origin + length)."""
+    phase = 2 * np.pi * (np.asarray(x) - origin) / length
+    w = np.asarray(weights)
+    ang = math.atan2(np.sum(w * np.sin(phase)), np.sum(w * np.cos(phase)))
+    return origin + (ang % (2 * np.pi)) * length / (2 * np.pi)
+
+
+def unwrap_periodic(x, length):
+    """Unwrap a time series of positions on a periodic line of period ``length``."""
+    return np.unwrap(np.asarray(x, dtype=float) * 2 * np.pi / length) * length / (2 * np.pi)

@@ -41,7 +41,7 @@ from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip)
 from mpsph.equations.walls import WallExtrapolationAdami
-from mpsph.equations.wetting import ContactAngleNormal
+from mpsph.equations.wetting import ContactAngleNormal, WallColorExtrapolation
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
@@ -58,6 +58,8 @@ INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
 WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
+# ... and, with wall_color, a colour and a normal of their own
+WALL_COLOR_PROPS = ['color'] + INTERFACE_PROPS + WETTING_PROPS
 OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta',
                 'pid', 'gid', 'tag', 'color']
 
@@ -126,6 +128,11 @@ class ThetaWCSPHScheme(Scheme):
         flow gives). A wetting wall's array needs its surface normal and the
         depth of each particle below the surface (``make_wall_array(normal=,
         depth=)``).
+    wall_color : bool
+        The wetting walls take a colour extrapolated from the fluid and a
+        normal turned to the contact angle, and enter the fluid's colour
+        gradient and curvature sums (:class:`mpsph.equations.wetting.
+        WallColorExtrapolation`; default on). Off: those sums stop at the wall.
     wetting_width : float
         Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
         (default: that largest value, at which the wall's first dummy layer
@@ -170,7 +177,7 @@ class ThetaWCSPHScheme(Scheme):
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
-                 wetting_width=None, tf=1.0, pfreq=None):
+                 wetting_width=None, wall_color=True, tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.slip_walls = list(slip_walls)
@@ -190,6 +197,7 @@ class ThetaWCSPHScheme(Scheme):
         self.pressure = pressure
         self.contact_angle = dict(contact_angle or {})
         self.wetting_width = wetting_width
+        self.wall_color = wall_color
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -433,7 +441,8 @@ class ThetaWCSPHScheme(Scheme):
                 props += WETTING_PROPS
             return props
         if name in self.contact_angle:
-            return WALL_PROPS + WETTING_WALL_PROPS
+            extra = WALL_COLOR_PROPS if self.wall_color else []
+            return WALL_PROPS + WETTING_WALL_PROPS + extra
         return list(WALL_PROPS)
 
     def _output_props(self, name):
@@ -487,6 +496,20 @@ class ThetaWCSPHScheme(Scheme):
         st = self.interface
         st_phases = list(st[:2]) if st else []
 
+        # walls that take part in the colour gradient and curvature sums
+        color_walls = [w for w in walls if w in self.contact_angle] if self.wall_color else []
+        width = self.blending_width() if self.contact_angle else None
+
+        def same_angle(theta):
+            return [w for w in walls if self.contact_angle.get(w) == theta]
+
+        groups = []
+        if color_walls:
+            # 0. the wetting walls' colour (the fluid's colour changes only by motion)
+            groups.append(Group(equations=[
+                WallColorExtrapolation(dest=w, sources=st_phases) for w in color_walls],
+                real=False, name='wall_color'))
+
         # 1. density, EOS, colour gradient and unit normal
         g1 = []
         for ph in self.phases:
@@ -501,18 +524,25 @@ class ThetaWCSPHScheme(Scheme):
             g1.append(TaitEOSPhase(dest=name, sources=None, rho0=ph.rho0,
                                    c0=ph.c0, gamma=ph.gamma, p_b=self.p_b))
             if name in st_phases:
-                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases,
+                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases + color_walls,
                                                       dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
                 # walls of one contact angle share one correction
                 for theta in sorted(set(self.contact_angle.values())):
-                    ws = [w for w in walls if self.contact_angle.get(w) == theta]
-                    g1.append(ContactAngleNormal(dest=name, sources=ws, theta=theta,
-                                                 width=self.blending_width()))
+                    g1.append(ContactAngleNormal(dest=name, sources=same_angle(theta),
+                                                 theta=theta, width=width))
         for w in walls:
             g1.append(NumberDensitySummation(dest=w, sources=everything))
-        groups = [Group(equations=g1, real=False, name='density_normal')]
+        for w in color_walls:
+            # the wall's own normal: its colour gradient from the fluid (zero where no
+            # fluid is near), turned to the contact angle (α = 1 inside the wall)
+            theta = self.contact_angle[w]
+            g1 += [ColorGradientNumberDensity(dest=w, sources=st_phases, dim=self.dim),
+                   UnitNormalThreshold(dest=w, sources=None, epsilon=self.normal_epsilon),
+                   ContactAngleNormal(dest=w, sources=same_angle(theta), theta=theta,
+                                      width=width)]
+        groups.append(Group(equations=g1, real=False, name='density_normal'))
 
         # 2. wall extrapolation (needs the fluids' pressure from group 1)
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)
@@ -541,7 +571,7 @@ class ThetaWCSPHScheme(Scheme):
             if name in st_phases:
                 # κ_a needs only the neighbours' n̂ (group 1), so it shares the
                 # force pass; the CSF force uses it in post_loop, after it.
-                g3.append(CurvatureRenormalized(dest=name, sources=st_phases,
+                g3.append(CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
                                                 dim=self.dim))
                 g3.append(InterfaceLength(dest=name, sources=None))
                 a, b, s = st

@@ -138,3 +138,31 @@ def test_mirror_images_get_mirror_normals():
     assert np.allclose(pa.nhy, pa.nhy[mirror], atol=1e-12)
     changed = np.abs(pa.nhy) > 0
     assert changed.sum() > 0
+
+
+def test_wall_colour_is_the_mirror_of_a_vertical_interface():
+    """Liquid (c = 1) for x > 0 above a wall: the extrapolated wall colour is the
+    Shepard average, antisymmetric about the interface (c(x) + c(−x) = 1) and 0/1 far
+    from it."""
+    from mpsph.equations.wetting import WallColorExtrapolation
+    n = 32
+    dx = 1.0 / n
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    up = (np.arange(-4, n // 2) + 0.5) * dx
+    X, Y = np.meshgrid(ax, up, indexing='ij')
+    x, y = X.ravel(), Y.ravel()
+    fluid = y > 0
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=(x[fluid] > 0).astype(float))
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    wall.add_property('color')
+    wall.add_property('cww')
+    evaluate([pa, wall], [Group(equations=[WallColorExtrapolation(dest='wall',
+                                                                   sources=['fluid'])])],
+             WendlandQuintic(dim=2))
+    top = (wall.y > -dx) & (np.abs(wall.x) < 0.4)
+    key = {(round(a / dx * 2), round(b / dx * 2)): c
+           for a, b, c in zip(wall.x, wall.y, wall.color)}
+    for a, b, c in zip(wall.x[top], wall.y[top], wall.color[top]):
+        assert c + key[(round(-a / dx * 2), round(b / dx * 2))] == pytest.approx(1.0, abs=1e-12)
+    far = top & (np.abs(wall.x) > 3 * HDX * dx)
+    assert np.allclose(wall.color[far], (wall.x[far] > 0).astype(float))
