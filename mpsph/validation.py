@@ -69,7 +69,8 @@ PLAN = {
                                         'spike_tip_t5', 'bubble_tip_t5', 'S_t5']),
     'coalescing_bubbles': ([('Eo 16, Mo 2e-4, 1000:1', [])], [20, 40, 60],
                            ['t_merge', 'area_change']),
-    'sessile_drop': ([(f'theta {t}', ['--theta', str(t)]) for t in (30, 50, 90, 150)] +
+    'sessile_drop': ([(f'theta {t}', ['--theta', str(t)]) for t in (30, 50, 90)] +
+                     [('theta 150', ['--theta', '150', '--t-end', '40'])] +
                      [(f'theta 50, Eo {eo}', ['--eo', str(eo)]) for eo in (1, 10, 50)],
                      [10, 20, 40], ['theta_fit_error_deg', 'theta_local_error_deg', 'height',
                                     'base', 'profile']),
