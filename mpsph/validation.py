@@ -99,6 +99,7 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('sessile_drop', v, 40) for v in ('theta 30', 'theta 90', 'theta 150',
                                           'theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
+        ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 

@@ -354,12 +354,16 @@ class ThetaWCSPHScheme(Scheme):
         group.add_argument('--no-csf-density-scaling', action='store_false',
                            dest='csf_density_scaling', default=None,
                            help="Switch off Brackbill's ρ/<ρ> CSF scaling.")
+        group.add_argument('--no-wall-color', action='store_false', dest='wall_color',
+                           default=None,
+                           help='Wetting walls without a colour of their own: the colour '
+                                'gradient and curvature sums stop at the wall.')
 
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
-                  'normal_epsilon', 'csf_density_scaling'):
+                  'normal_epsilon', 'csf_density_scaling', 'wall_color'):
             v = getattr(options, k, None)
             if v is not None:
                 kw[k] = v
