@@ -93,6 +93,9 @@ class ContactAngleNormal(Equation):
         self.width = width
         self.cos_t = cos(theta * pi / 180.0)
         self.sin_t = sin(theta * pi / 180.0)
+        # π/δ as an attribute: a bare ``pi`` would be an undeclared variable in the
+        # generated OpenCL/CUDA code
+        self.k_blend = pi / width
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_cwx, d_cwy, d_cwz, d_cwd, d_cww):
@@ -135,7 +138,7 @@ class ContactAngleNormal(Equation):
         if d < 0.0:
             d = 0.0
         if d_nflag[d_idx] > 0.5 and d < self.width and wn > 1e-12 and tm > 1e-6:
-            alpha = 0.5 * (1.0 + cos(pi * d / self.width))
+            alpha = 0.5 * (1.0 + cos(self.k_blend * d))
             mx = (alpha * (tx / tm * self.sin_t - px * self.cos_t) +
                   (1.0 - alpha) * d_nhx[d_idx])
             my = (alpha * (ty / tm * self.sin_t - py * self.cos_t) +
