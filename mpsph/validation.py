@@ -84,7 +84,8 @@ QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille':
             'rising_bubble': [20, 40], 'rayleigh_taylor': [32, 64],
             'coalescing_bubbles': [20, 40], 'sessile_drop': [10, 20],
             'droplet_in_airflow': [8, 12]}
-# ~1 h or more on one core each; not in the default plan (run them alone into
+# ~1 h or more on one core each (the sessile drop's gravity sweep: ~15 min at nx 20, its
+# trend in Eo is measured at nx 10); not in the default plan (run them alone into
 # run_dir(...) of --work, then `mpsph validate --cases ... --reprocess` reports them)
 SKIP = {('static_drop', 'ratio 1000', 40),
         ('cavity', 'Re 100, ISPH single', 100), ('cavity', 'Re 100, WCSPH', 100),
@@ -99,7 +100,8 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('sessile_drop', v, 40) for v in ('theta 30', 'theta 90', 'theta 150',
                                           'theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
-        ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 50')} | {
+        ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 10',
+                                          'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
