@@ -1,4 +1,4 @@
-"""Droplet on a wall in a channel air flow, hydrophilic (30°) or hydrophobic (150°), at 1000:1. (6 minutes)
+"""Droplet on a wall in a channel air flow, hydrophilic (30°) or hydrophobic (150°), at 1000:1. (9 minutes)
 
 The lecture's air-driven droplet ("Wetting phenomena in SPH (cntd.)"): a 2D drop, started
 as a half-disc of radius R0 on the bottom wall of a channel of height H (no slip at both
@@ -32,7 +32,7 @@ from mpsph.validate import ParameterError, check_range
 class DropletInAirflow(SessileDrop):
     case_name = 'droplet_in_airflow'
     title = 'Air-driven droplet on a wall, theta 30/150 deg, Ca = 1, 1000:1 (2D)'
-    runtime = '6 minutes'
+    runtime = '9 minutes'
     nx_default = 10
     nx_range = (4, 200)
     history_every = 100

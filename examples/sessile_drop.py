@@ -1,4 +1,4 @@
-"""Sessile drop on a wetting wall: contact angle, height and base against the exact shapes. (2 minutes)
+"""Sessile drop on a wetting wall: contact angle, height and base against the exact shapes. (10 minutes)
 
 A 2D liquid drop, started as a half-disc of radius R0 on a wall at y = 0, relaxes to the
 prescribed contact angle θ_D (Olejnik & Pozorski 2020 contact-angle normal,
@@ -13,18 +13,28 @@ equilibrium is the Young–Laplace shape, integrated from the apex
 
 Metrics (:mod:`mpsph.postprocess.wetting`, on the c = 0.5 contour of the last output):
 the apparent contact angle from the circle fitted to the contour above the blending band
-(no gravity) and the local angles at both contact lines (quadratic fit of x(y) within
-2δ of the wall, extrapolated to it), the height (contour top) and base (distance between
+(no gravity) and the local angles at both contact lines (quadratics in the arc length
+through the contour within 2δ of the wall, extrapolated to it: inside the band where the
+model turns the normal), the height (contour top) and base (distance between
 the contour's lowest points), against the exact values for the drop's final area
 Σ m/ρ (the weakly compressible liquid loses about (σ/R)/(ρ c0²) of its area to the
 Laplace pressure). With gravity: also the distance of the contour from the exact
 profile (max and r.m.s., over R0). Symmetry: the drop's centroid drift and the
 difference of its two local angles.
 
+The substrate is free-slip by default (``--substrate``): the equilibrium does not depend
+on it, and a no-slip wall holds the contact line back (it moves only by the numerical
+slip). The substrate's dummy particles take the fluid's extrapolated colour and a normal
+at θ_D (``--no-wall-color``: without, the colour-gradient and curvature sums stop at the
+wall; measured on the 90° half-disc at R0/Δx = 10: 93.7° instead of 89.3°).
+
 The gas: the equilibrium shape does not depend on it without gravity (and only through
-Δρ with it); it sets how fast the drop gets there and damps it. Defaults: R0 = 1, σ = 1,
+Δρ with it); it sets how fast the drop gets there and damps it. A gas-free variant (the
+free surface's own CSF) is not included: its one-sided curvature on the lattice is too
+noisy (κR from 0.27 to 2.35 on the half-disc at R0/Δx = 10, even with smoothed normals)
+and the drop blew up by t ≈ 0.2. Defaults: R0 = 1, σ = 1,
 ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:
-at Oh = 0.2 the drop still rocks at t = 20), ρ_L/ρ_G = 10 and
+at Oh = 0.2 and R0/Δx = 20 the drop still rocks at t = 8), ρ_L/ρ_G = 10 and
 μ_L/μ_G = 10 (``--density-ratio``, ``--viscosity-ratio``), c0 = 10 × the larger of the
 capillary velocity √(σ/(ρ_L R0)) and √(g R0), the gas c0 × √(ρ_L/ρ_G) (equal stiffness),
 t_end = 20 √(ρ_L R0³/σ). ``--nx`` is R0/Δx.
@@ -44,7 +54,7 @@ N_OUTPUTS = 20
 class SessileDrop(MpsphCase):
     case_name = 'sessile_drop'
     title = 'Sessile drop: contact angle, height, base vs circular cap / Young-Laplace (2D)'
-    runtime = '2 minutes'
+    runtime = '10 minutes'
     nx_default = 20
     nx_help = 'particles per initial drop radius, R0/dx'
     nx_range = (6, 400)

@@ -94,13 +94,13 @@ def test_rayleigh_taylor_linear_growth_within_20_percent_at_nx_32(tmp_path):
 
 def test_sessile_drop_angle_at_nx_10_and_its_symmetry(tmp_path):
     """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10 (the angle is
-    steady from t ≈ 5). Measured: apparent angle 54.7°, height +4.7 % against the cap
-    of the drop's area — the 2° / 2 % goals are not met at this resolution (see
-    docs/benchmarks): the bound asserted is what nx = 10 gives, with margin."""
+    steady from t ≈ 4 at this resolution). Measured: apparent angle 52.9°, height +3.0 %
+    against the cap of the drop's area (the 2° / 2 % goals are not met: see
+    docs/benchmarks); without the wall colour (--no-wall-color) 54.7°, +4.7 %. The bound
+    asserted is what nx = 10 gives, with margin."""
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path)
     m = res['metrics']
-    assert abs(m['theta_fit'] - 50.0) < 7.0, m['theta_fit']
-    assert m['theta_fit'] < 70.0           # it did move from the 90° start
-    assert res['errors']['height'] < 0.08, res['errors']
+    assert abs(m['theta_fit'] - 50.0) < 5.0, m['theta_fit']
+    assert res['errors']['height'] < 0.06, res['errors']
     # a symmetric start stays symmetric
     assert m['centroid_drift'] < 1e-6 and m['angle_asymmetry'] < 1e-3
