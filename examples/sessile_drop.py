@@ -11,7 +11,8 @@ equilibrium is the Young–Laplace shape, integrated from the apex
 (:func:`mpsph.reference.sessile_drop_profile`); Eo ≫ 1 tends to a puddle of height
 2 l_c sin(θ/2), l_c = √(σ/(Δρ g)).
 
-Metrics (:mod:`mpsph.postprocess.wetting`, on the c = 0.5 contour of the last output):
+Metrics (:mod:`mpsph.postprocess.wetting`, on the c = 0.5 contour, averaged over the
+outputs of the last quarter of the run, with the spread of the angle there):
 the apparent contact angle from the circle fitted to the contour above the blending band
 (no gravity) and the local angles at both contact lines (quadratics in the arc length
 through the contour within 2δ of the wall, extrapolated to it: inside the band where the
@@ -272,11 +273,21 @@ class SessileDrop(MpsphCase):
         R0 = p['radius']
         hist = run['history']
         xc = np.array([r['xc'] for r in hist])
+        # the equilibrium: the mean over the last quarter of the run (the outputs are
+        # uniform in time); its spread says whether the drop has come to rest
+        late = [s for s in shapes if s['t'] >= 0.75 * shapes[-1]['t']]
+
+        def mean(key):
+            return float(np.mean([s.get(key, np.nan) for s in late]))
+
         metrics = {
-            'theta_fit': fin.get('theta_fit', float('nan')),
-            'theta_left': fin['theta_left'], 'theta_right': fin['theta_right'],
-            'height': fin['height'], 'base': fin['base'],
-            'base_fit': fin.get('base_fit', float('nan')),
+            'theta_fit': mean('theta_fit'),
+            'theta_fit_spread': float(np.ptp([s.get('theta_fit', np.nan) for s in late])),
+            'theta_fit_final': fin.get('theta_fit', float('nan')),
+            'theta_left': mean('theta_left'), 'theta_right': mean('theta_right'),
+            'height': mean('height'), 'base': mean('base'),
+            'height_final': fin['height'],
+            'base_fit': mean('base_fit'),
             'area': area, 'area_change': area / hist[0]['area'] - 1.0,
             'centroid_drift': float(np.max(np.abs(xc - 0.5 * p['width'])) / R0),
             'angle_asymmetry': abs(fin['theta_left'] - fin['theta_right']),
@@ -287,11 +298,11 @@ class SessileDrop(MpsphCase):
             'theta_right_t': [s['theta_right'] for s in shapes],
             'height_t': [s['height'] for s in shapes],
         }
-        theta_local = 0.5 * (fin['theta_left'] + fin['theta_right'])
+        theta_local = 0.5 * (metrics['theta_left'] + metrics['theta_right'])
         metrics['theta_local'] = theta_local
         reference = {'theta': theta, 'height': ref['h'], 'base': ref['w']}
-        errors = {'height': abs(fin['height'] - ref['h']) / ref['h'],
-                  'base': abs(fin['base'] - ref['w']) / ref['w'],
+        errors = {'height': abs(metrics['height'] - ref['h']) / ref['h'],
+                  'base': abs(metrics['base'] - ref['w']) / ref['w'],
                   'theta_local': abs(theta_local - theta) / theta}
         metrics['theta_local_error_deg'] = theta_local - theta
         if p['eo'] == 0:
