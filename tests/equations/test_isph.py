@@ -7,7 +7,6 @@ from pysph.sph.equation import Equation, Group
 from mpsph.domain import NoSlipMirrorDomainManager
 from mpsph.equations.isph import DensityCorrectionDisplacement, DensityDeficitRHS
 from mpsph.schemes.isph import ISPHProjectionScheme
-from tests.conftest import ROOT, opencl_available
 from tests.helpers import evaluate, lattice
 
 
