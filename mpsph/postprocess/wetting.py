@@ -52,7 +52,7 @@ def circle_fit_angle(line, y_cut, y_wall=0.0):
 def contact_line_angles(line, band, x_mid, y_wall=0.0):
     """Contact-line positions and local angles on both sides of ``x_mid``:
     ``{'x_left', 'x_right', 'theta_left', 'theta_right'}`` (NaN where a side has fewer
-    than 4 points in the band).
+    than 4 points in the band, or where the fitted tangent does not rise from the wall).
 
     On each side the contour points less than ``band`` above the wall, ordered by
     height, are fitted by quadratics x(s), y(s) in their arc length s (any orientation,
@@ -75,6 +75,11 @@ def contact_line_angles(line, band, x_mid, y_wall=0.0):
         roots = roots[np.isreal(roots)].real
         s0 = roots[np.argmin(np.abs(roots))] if len(roots) else 0.0
         dx, dy = np.polyval(np.polyder(cx), s0), np.polyval(np.polyder(cy), s0)
+        if dy <= 0:
+            # the fitted tangent does not rise from the wall: no contact line here
+            # (a drop lifting off, a film): no angle
+            out[f'x_{side}'] = out[f'theta_{side}'] = float('nan')
+            continue
         out[f'x_{side}'] = float(np.polyval(cx, s0))
         out[f'theta_{side}'] = math.degrees(math.atan2(dy, sign * dx))
     return out

@@ -51,3 +51,4 @@ def test_local_angles_of_straight_tilted_contact_lines():
     assert loc['theta_left'] == pytest.approx(70.0, abs=1e-8)
     assert loc['theta_right'] == pytest.approx(120.0, abs=1e-8)
     assert (loc['x_left'], loc['x_right']) == pytest.approx((1.0, 3.0), abs=1e-10)
+
