@@ -61,7 +61,8 @@ class ContactAngleNormal(Equation):
         d_a = \frac{\sum_w [(\mathbf{r}_a - \mathbf{r}_w)\cdot\mathbf{n}_w -
             \mathrm{depth}_w] W_{aw}}{\sum_w W_{aw}} .
 
-    Choices (the paper leaves the form of α to the user): α is a cosine ramp,
+    Choices (the lecture gives α = α(y) without its form, and only the paper's
+    abstract could be consulted here, so these are ours): α is a cosine ramp,
     1 on the wall and 0 at the blending width δ, smooth (C¹) so that the
     curvature −∇·n̂ computed from the modified normals has no kink at d = δ;
     the blend is renormalised to a unit vector (κ = −∇·n̂ needs a unit field);
@@ -82,7 +83,9 @@ class ContactAngleNormal(Equation):
         Blending width δ (a length), > 0. A particle measures d only while a
         dummy particle is in its kernel support, i.e. for d below the kernel
         radius minus the first layer's depth; the scheme's default δ is that
-        distance, so α reaches 0 where the wall leaves the support.
+        distance, so α reaches 0 where the wall leaves the support. Measured on
+        the sessile drop (``docs/benchmarks``): a narrower δ helps at 50° and 90°
+        and hurts at 30°.
 
     Properties: ``d_nhx, d_nhy, d_nhz``, ``d_nflag``, ``d_cwx, d_cwy, d_cwz``,
     ``d_cwd``, ``d_cww``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
