@@ -75,41 +75,6 @@ class DropletInAirflow(SessileDrop):
             return {}
         return {'u': 4.0 * self.U * y * (self.H - y) / self.H ** 2}
 
-    def shape_series(self, p):
-        """As the sessile drop's, with the particles first shifted (periodically) to
-        put the drop's centroid mid-box and the contour shifted back after: the drop
-        may cross the periodic boundary. Positions are unwrapped over time."""
-        from mpsph.postprocess.interface import interface_lines
-        from mpsph.postprocess.output import load_step, output_steps
-        from mpsph.postprocess.wetting import (contact_line_angles, drop_contour,
-                                               height_and_base, periodic_centroid)
-        L, dx, band = p['width'], p['radius'] / p['nx'], p['wetting_width']
-        series, prev = [], None
-        for _, files in output_steps(self.output_files).items():
-            data = load_step(files)
-            arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
-            liq = arrays[0]
-            real = liq.tag == 0
-            xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
-            if prev is not None:        # unwrap: the drop moves less than L/2 per output
-                xc += L * round((prev - xc) / L)
-            prev = xc
-            shift = xc - 0.5 * L
-            for pa in arrays:
-                pa.x[:] = np.mod(pa.x - shift, L)
-            _, _, _, lines = interface_lines(arrays, 'color', (0, L), (0, p['height']), dx,
-                                             periodic=(True, False))
-            line = drop_contour(lines)
-            h, base = height_and_base(line)
-            s = {'t': float(data['solver_data']['t']), 'height': h, 'base': base,
-                 'line': line + [shift, 0.0]}
-            loc = contact_line_angles(line, 2 * band, 0.5 * L)
-            loc['x_left'] += shift
-            loc['x_right'] += shift
-            s.update(loc)
-            series.append(s)
-        return series
-
     def evaluate(self, run, last):
         from mpsph.postprocess.wetting import unwrap_periodic
         p = run['parameters']

@@ -229,30 +229,52 @@ class SessileDrop(MpsphCase):
     # -- history and results ----------------------------------------------------
     def extra_history(self, solver):
         from mpsph.postprocess.interface import phase_statistics
+        from mpsph.postprocess.wetting import periodic_centroid
         liquid = self._history_arrays()[0]
         if liquid.gpu is not None:
             liquid.gpu.pull('rho')
-        from mpsph.postprocess.wetting import periodic_centroid
         st = phase_statistics(liquid)
         real = liquid.tag == 0
         xc = periodic_centroid(liquid.x[real], liquid.m[real] / liquid.rho[real], self.width)
         return {'xc': xc, 'yc': st['yc'], 'uc': st['uc'], 'area': st['area']}
 
     def shape_series(self, p):
-        """Contact angles, height and base at every output: a list of dicts with 't'."""
-        from mpsph.postprocess.interface import contour_time_series
+        """Contact angles, height and base at every output: a list of dicts with 't'.
+
+        The particles are first shifted (periodically) to put the drop's centroid
+        mid-box, and the positions shifted back after: a moving drop may cross the
+        periodic boundary (the sessile drop stays centred, its shift is round-off).
+        Positions are unwrapped over time (the drop moves less than half the box
+        between outputs)."""
+        from mpsph.postprocess.interface import interface_lines
+        from mpsph.postprocess.output import load_step, output_steps
         from mpsph.postprocess.wetting import (circle_fit_angle, contact_line_angles,
-                                               drop_contour, height_and_base)
-        dx = p['radius'] / p['nx']
-        band = p['wetting_width']
-        series = []
-        for t, lines in contour_time_series(self.output_files, ('liquid', 'gas'),
-                                            (0, p['width']), (0, p['height']), dx,
-                                            periodic=(True, False)):
+                                               drop_contour, height_and_base,
+                                               periodic_centroid)
+        L, dx, band = p['width'], p['radius'] / p['nx'], p['wetting_width']
+        series, prev = [], None
+        for _, files in output_steps(self.output_files).items():
+            data = load_step(files)
+            arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
+            liq = arrays[0]
+            real = liq.tag == 0
+            xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
+            if prev is not None:
+                xc += L * round((prev - xc) / L)
+            prev = xc
+            shift = xc - 0.5 * L
+            for pa in arrays:
+                pa.x[:] = np.mod(pa.x - shift, L)
+            _, _, _, lines = interface_lines(arrays, 'color', (0, L), (0, p['height']), dx,
+                                             periodic=(True, False))
             line = drop_contour(lines)
             h, base = height_and_base(line)
-            s = {'t': t, 'line': line, 'height': h, 'base': base}
-            s.update(contact_line_angles(line, 2 * band, 0.5 * p['width']))
+            s = {'t': float(data['solver_data']['t']), 'height': h, 'base': base,
+                 'line': line + [shift, 0.0]}
+            loc = contact_line_angles(line, 2 * band, 0.5 * L)
+            loc['x_left'] += shift
+            loc['x_right'] += shift
+            s.update(loc)
             try:
                 fit = circle_fit_angle(line, band)
                 s.update(theta_fit=fit['theta'], base_fit=fit['base'], R_fit=fit['R'])
