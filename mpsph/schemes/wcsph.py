@@ -301,6 +301,11 @@ class ThetaWCSPHScheme(Scheme):
             return self.wetting_width
         return self.max_blending_width()
 
+    def body_acceleration(self, phase):
+        """Gravity plus the driving pressure gradient over the phase's ρ0: (ax, ay, az)."""
+        return tuple(gi + fi / phase.rho0 for gi, fi in
+                     zip(self.gravity, self.pressure_gradient))
+
     def dt_limits(self):
         """Time-step limits [s] (without ``dt_factor``), by name."""
         if self.dx is None:
@@ -310,8 +315,7 @@ class ThetaWCSPHScheme(Scheme):
         nu = max(p.nu for p in self.phases)
         if nu > 0:
             lim['viscous'] = 0.125 * h * h / nu
-        g = max(math.sqrt(sum((gi + fi / p.rho0) ** 2 for gi, fi in
-                              zip(self.gravity, self.pressure_gradient)))
+        g = max(math.sqrt(sum(a * a for a in self.body_acceleration(p)))
                 for p in self.phases)
         if g > 0:
             lim['body_force'] = 0.25 * math.sqrt(h / g)
@@ -585,8 +589,7 @@ class ThetaWCSPHScheme(Scheme):
                     rho_mean = ph.rho0
                 g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
                                           rho_mean=rho_mean))
-            ax, ay, az = (gi + fi / ph.rho0 for gi, fi in
-                          zip(self.gravity, self.pressure_gradient))
+            ax, ay, az = self.body_acceleration(ph)
             if ax or ay or az:
                 g3.append(BodyAcceleration(dest=name, sources=None, gx=ax, gy=ay, gz=az))
         groups.append(Group(equations=g3, name='forces'))
