@@ -20,6 +20,17 @@ def wall_array(x, y, z, dx, dim=2):
     return pa
 
 
+def wall_lattice(n=32, layers=4):
+    """2D lattice of spacing 1/n over |x| < 1/2, with ``layers`` rows of wall below
+    y = 0: ``(x, y, fluid mask, dx)``."""
+    dx = 1.0 / n
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    up = (np.arange(-layers, n // 2) + 0.5) * dx
+    X, Y = np.meshgrid(ax, up, indexing='ij')
+    x, y = X.ravel(), Y.ravel()
+    return x, y, y > 0, dx
+
+
 def inclined_film(phi_deg, n=32, theta=60.0, width=None, dim=2, flip=False):
     """Lattice above a wall at y = 0 (z = 0 in 3D); colour 1 on one side of a straight
     interface through the origin whose normal makes ``phi_deg`` with the wall. Returns the
@@ -115,13 +126,7 @@ def test_blend_follows_the_formula_and_leaves_the_bulk_alone(flip):
 def test_mirror_images_get_mirror_normals():
     # a symmetric pair of contact lines (a liquid strip |x| < a): the corrected
     # normals are mirror images about x = 0
-    n = 32
-    dx = 1.0 / n
-    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
-    up = (np.arange(-4, n // 2) + 0.5) * dx
-    X, Y = np.meshgrid(ax, up, indexing='ij')
-    x, y = X.ravel(), Y.ravel()
-    fluid = y > 0
+    x, y, fluid, dx = wall_lattice()
     colour = ((np.abs(x) < 0.2) & (y < 0.3)).astype(float)
     pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=colour[fluid])
     for p in WETTING_PROPS:
@@ -145,13 +150,7 @@ def test_wall_colour_is_the_mirror_of_a_vertical_interface():
     Shepard average, antisymmetric about the interface (c(x) + c(−x) = 1) and 0/1 far
     from it."""
     from mpsph.equations.wetting import WallColorExtrapolation
-    n = 32
-    dx = 1.0 / n
-    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
-    up = (np.arange(-4, n // 2) + 0.5) * dx
-    X, Y = np.meshgrid(ax, up, indexing='ij')
-    x, y = X.ravel(), Y.ravel()
-    fluid = y > 0
+    x, y, fluid, dx = wall_lattice()
     pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=(x[fluid] > 0).astype(float))
     wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
     wall.add_property('color')
