@@ -208,6 +208,46 @@ class CurvatureRenormalized(Equation):
             d_kappa[d_idx] = 0.0
 
 
+class CurvatureSmoothing(Equation):
+    r"""**Interface-weighted Shepard average of the curvature**
+
+    .. math::
+
+        \bar\kappa_a = \frac{\sum_b N_b\,|\mathbf{n}_b|\,\kappa_b\,W_{ab}\,
+        \Omega_b}{\sum_b N_b\,|\mathbf{n}_b|\,W_{ab}\,\Omega_b}
+        \quad (N_a = 1), \qquad \bar\kappa_a = 0 \quad (N_a = 0),
+
+    over the reliable neighbours of both phases, weighted by the interface
+    density :math:`\delta_S = |\mathbf{n}|` (particles at the interface's
+    centre, whose κ is the most accurate, count most). A curvature smoothing
+    in the spirit of the VOF/CSF practice (Williams, Kothe & Puckett 1998;
+    Cummins, Francois & Kothe 2005: a convolved curvature reduces spurious
+    currents): κ is a second derivative of the colour, so its particle-scale
+    noise grows like R/Δx; the average keeps the mean (a constant κ is
+    reproduced exactly) and damps that noise.
+
+    Properties: ``d_ksm``, ``d_kw``, ``d_nflag``, ``s_nflag``, ``s_nmag``,
+    ``s_kappa``, ``s_m``, ``s_rho``.
+    """
+
+    def initialize(self, d_idx, d_ksm, d_kw):
+        d_ksm[d_idx] = 0.0
+        d_kw[d_idx] = 0.0
+
+    def loop(self, d_idx, d_ksm, d_kw, d_nflag, s_idx, s_nflag, s_nmag, s_kappa,
+             s_m, s_rho, WIJ):
+        if d_nflag[d_idx] > 0.5 and s_nflag[s_idx] > 0.5:
+            w = s_nmag[s_idx] * WIJ * s_m[s_idx] / s_rho[s_idx]
+            d_ksm[d_idx] += w * s_kappa[s_idx]
+            d_kw[d_idx] += w
+
+    def post_loop(self, d_idx, d_ksm, d_kw):
+        if d_kw[d_idx] > 1e-300:
+            d_ksm[d_idx] = d_ksm[d_idx] / d_kw[d_idx]
+        else:
+            d_ksm[d_idx] = 0.0
+
+
 class SurfaceForceCSF(Equation):
     r"""**Continuum surface force, density-scaled** (Eqs. (13), (19) in [Brackbill1992]_)
 
@@ -248,21 +288,28 @@ class SurfaceForceCSF(Equation):
     rho_mean : float
         :math:`\langle\rho\rangle` of the two phases; pass the destination's
         own density to switch the density scaling off.
+    smoothed : bool
+        Use the smoothed curvature ``d_ksm`` of :class:`CurvatureSmoothing`
+        in place of :math:`\kappa_a`.
 
-    Properties: ``d_au, d_av, d_aw``, ``d_kappa``, ``d_nflag``, ``d_nmag``,
+    Properties: ``d_au, d_av, d_aw``, ``d_kappa``, ``d_ksm``, ``d_nflag``, ``d_nmag``,
     ``d_nhx, d_nhy, d_nhz``.
     """
 
-    def __init__(self, dest, sources, sigma, rho_mean):
+    def __init__(self, dest, sources, sigma, rho_mean, smoothed=False):
         self.sigma = sigma
         self.rho_mean = rho_mean
         self.coeff = sigma / rho_mean
+        self.smoothed = 1.0 if smoothed else 0.0
         super().__init__(dest, sources)
 
-    def post_loop(self, d_idx, d_au, d_av, d_aw, d_kappa, d_nflag, d_nmag, d_nhx,
-                  d_nhy, d_nhz):
+    def post_loop(self, d_idx, d_au, d_av, d_aw, d_kappa, d_ksm, d_nflag, d_nmag,
+                  d_nhx, d_nhy, d_nhz):
         if d_nflag[d_idx] > 0.5:
-            fac = self.coeff * d_kappa[d_idx] * d_nmag[d_idx]
+            kappa = d_kappa[d_idx]
+            if self.smoothed > 0.5:
+                kappa = d_ksm[d_idx]
+            fac = self.coeff * kappa * d_nmag[d_idx]
             d_au[d_idx] += fac * d_nhx[d_idx]
             d_av[d_idx] += fac * d_nhy[d_idx]
             d_aw[d_idx] += fac * d_nhz[d_idx]

@@ -22,7 +22,9 @@ Groups per evaluation (only the ones a scene needs are built):
    the continuity variant. The curvature shares this neighbour pass (it needs
    the neighbours' n̂ from group 1 and only the particle's own κ is used by
    its CSF force, in post_loop): one pass fewer than a separate curvature
-   group (measured: the three passes cost about the same each).
+   group (measured: the three passes cost about the same each). With
+   ``curvature_smoothing`` the curvature is a group of its own (``curvature``)
+   before this one, whose pass then averages the neighbours' κ.
 """
 import math
 
@@ -35,7 +37,7 @@ from mpsph.equations.density import (
     NumberDensitySummation, ShepardNumberDensity)
 from mpsph.equations.eos import TaitEOSPhase
 from mpsph.equations.interface import (
-    ColorGradientNumberDensity, CurvatureRenormalized, InterfaceLength,
+    ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
     SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
@@ -54,7 +56,7 @@ FLUID_PROPS = [
     'theta', 'p', 'mu', 'color', 'arho', 'rhon', 'x0', 'y0', 'z0', 'u0', 'v0',
     'w0', 'au', 'av', 'aw']
 INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
-                   'kappa', 'kden', 'knn', 'cden']
+                   'kappa', 'kden', 'knn', 'cden', 'ksm', 'kw']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
 WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
@@ -160,6 +162,15 @@ class ThetaWCSPHScheme(Scheme):
         Threshold on |n| h for a reliable normal.
     csf_density_scaling : bool
         Brackbill's ρ/⟨ρ⟩ scaling of the CSF force (default on).
+    curvature_smoothing : bool
+        The CSF force takes the interface-weighted Shepard average of κ
+        (:class:`mpsph.equations.interface.CurvatureSmoothing`) instead of the
+        particle's own κ (default off). It costs one neighbour pass more (the
+        curvature gets a group of its own) and pays where the interface is
+        near equilibrium: the spurious currents of the static drop at R/Δx =
+        40 fall 4.8 × and the sessile drops come to rest; it biases strongly
+        deformed interfaces that are only a few h across (Hysing's bubble at
+        R/Δx = 5: c_min −9 % against −2 %). Measured in ``docs/benchmarks``.
     free_surface : bool
         Single phase only: Shepard-corrected Θ for a free surface (default:
         on for one phase).
@@ -177,7 +188,8 @@ class ThetaWCSPHScheme(Scheme):
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
-                 wetting_width=None, wall_color=True, tf=1.0, pfreq=None):
+                 wetting_width=None, wall_color=True, curvature_smoothing=False,
+                 tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.slip_walls = list(slip_walls)
@@ -198,6 +210,7 @@ class ThetaWCSPHScheme(Scheme):
         self.contact_angle = dict(contact_angle or {})
         self.wetting_width = wetting_width
         self.wall_color = wall_color
+        self.curvature_smoothing = curvature_smoothing
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -358,6 +371,10 @@ class ThetaWCSPHScheme(Scheme):
         group.add_argument('--no-csf-density-scaling', action='store_false',
                            dest='csf_density_scaling', default=None,
                            help="Switch off Brackbill's ρ/<ρ> CSF scaling.")
+        group.add_argument('--curvature-smoothing', action='store_true',
+                           dest='curvature_smoothing', default=None,
+                           help='Interface-weighted Shepard average of the curvature '
+                                'before the CSF force (one neighbour pass more).')
         group.add_argument('--no-wall-color', action='store_false', dest='wall_color',
                            default=None,
                            help='Wetting walls without a colour of their own: the colour '
@@ -367,7 +384,8 @@ class ThetaWCSPHScheme(Scheme):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
-                  'normal_epsilon', 'csf_density_scaling', 'wall_color'):
+                  'normal_epsilon', 'csf_density_scaling', 'wall_color',
+                  'curvature_smoothing'):
             v = getattr(options, k, None)
             if v is not None:
                 kw[k] = v
@@ -558,6 +576,15 @@ class ThetaWCSPHScheme(Scheme):
         if g2:
             groups.append(Group(equations=g2, real=False, name='walls'))
 
+        smooth = bool(st) and self.curvature_smoothing
+        if smooth:
+            # 2b. the curvature in a pass of its own: the smoothing in the force
+            # pass needs the neighbours' finished κ
+            groups.append(Group(equations=[
+                CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
+                                      dim=self.dim) for name in st_phases],
+                name='curvature'))
+
         # 3. forces (and continuity)
         g3 = []
         viscous = [p.name for p in self.phases if p.mu > 0]
@@ -579,8 +606,12 @@ class ThetaWCSPHScheme(Scheme):
             if name in st_phases:
                 # κ_a needs only the neighbours' n̂ (group 1), so it shares the
                 # force pass; the CSF force uses it in post_loop, after it.
-                g3.append(CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
-                                                dim=self.dim))
+                if smooth:
+                    g3.append(CurvatureSmoothing(dest=name, sources=st_phases))
+                else:
+                    g3.append(CurvatureRenormalized(dest=name,
+                                                    sources=st_phases + color_walls,
+                                                    dim=self.dim))
                 g3.append(InterfaceLength(dest=name, sources=None))
                 a, b, s = st
                 if self.csf_density_scaling:
@@ -588,7 +619,7 @@ class ThetaWCSPHScheme(Scheme):
                 else:
                     rho_mean = ph.rho0
                 g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
-                                          rho_mean=rho_mean))
+                                          rho_mean=rho_mean, smoothed=smooth))
             ax, ay, az = self.body_acceleration(ph)
             if ax or ay or az:
                 g3.append(BodyAcceleration(dest=name, sources=None, gx=ax, gy=ay, gz=az))

@@ -42,6 +42,7 @@ def test_case_runs_on_openmp(name, tmp_path):
 
 # scheme variants that select other equation classes, so they compile on OpenCL too
 VARIANTS = [('static_drop', ['--density', 'continuity']),
+            ('static_drop', ['--curvature-smoothing']),
             ('hydrostatic_tank', ['--pressure-form', 'density_weighted']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
             ('heated_cavity', ['--ga', '0.2']), ('rayleigh_taylor', ['--linear']),
@@ -86,6 +87,8 @@ def real_sorted(pa):
 @pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
 @pytest.mark.parametrize('case, args, names', [
     ('static_drop', ['--nx', '6', '--max-steps', '50'], ('drop', 'matrix')),
+    ('static_drop', ['--nx', '6', '--max-steps', '50', '--curvature-smoothing'],
+     ('drop', 'matrix')),
     ('cavity', ['--nx', '10', '--max-steps', '20'], ('fluid',)),
     ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
     ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas'))])

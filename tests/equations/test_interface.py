@@ -6,7 +6,7 @@ from pysph.sph.equation import Group
 
 from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
-                                       UnitNormalThreshold)
+                                       CurvatureSmoothing, UnitNormalThreshold)
 from tests.helpers import evaluate, fluid_array, lattice, rings, shells
 
 KERNEL = WendlandQuintic(dim=2)
@@ -14,14 +14,18 @@ HDX = 1.5
 EPS = 0.02
 
 
-def interface_groups(names, dim=2):
+def interface_groups(names, dim=2, smoothing=False):
     g1 = []
     for n in names:
         g1 += [NumberDensitySummation(dest=n, sources=names),
                ColorGradientNumberDensity(dest=n, sources=names, dim=dim),
                UnitNormalThreshold(dest=n, sources=None, epsilon=EPS)]
     g2 = [CurvatureRenormalized(dest=n, sources=names, dim=dim) for n in names]
-    return [Group(equations=g1, real=False), Group(equations=g2, real=False)]
+    groups = [Group(equations=g1, real=False), Group(equations=g2, real=False)]
+    if smoothing:
+        groups.append(Group(equations=[CurvatureSmoothing(dest=n, sources=names)
+                                       for n in names], real=False))
+    return groups
 
 
 def run_field(color_fn, n=40, jitter=0.0, rng=None, L=1.0):
@@ -62,13 +66,14 @@ def test_flat_interface_delta_integrates_to_one():
     assert np.all(pa.nflag[far] == 0)
 
 
-def circle_drop(R_over_dx, jitter, rng, R=0.25):
+def circle_drop(R_over_dx, jitter, rng, R=0.25, smoothing=False):
     dx = R / R_over_dx
     x, y = rings(R + 12 * dx, dx, jitter, rng)
     inside = np.hypot(x, y) < R
     drop = fluid_array('drop', x[inside], y[inside], dx, color=1.0)
     matrix = fluid_array('matrix', x[~inside], y[~inside], dx, color=0.0)
-    evaluate([drop, matrix], interface_groups(['drop', 'matrix']), KERNEL)
+    evaluate([drop, matrix], interface_groups(['drop', 'matrix'], smoothing=smoothing),
+             KERNEL)
     return drop, matrix
 
 
@@ -115,3 +120,40 @@ def test_curvature_of_sphere_3d(R_over_dx):
     kbar = np.sum(kappa * nmag) / np.sum(nmag)
     # measured κR/2 − 1 = 3.0e-3, 8e-4 (and 3e-4 at R/dx = 15)
     assert abs(kbar * R / 2.0 - 1.0) < {5: 0.01, 10: 0.003}[R_over_dx], kbar * R / 2
+
+
+@pytest.mark.parametrize('R_over_dx', [10, 20, 40])
+def test_curvature_smoothing_damps_noise_and_keeps_the_mean(R_over_dx, rng):
+    """The jittered circle's κ noise grows like R/Δx (measured r.m.s. of κR at jitter
+    0.1Δx: 0.15, 0.29, 0.64 at R/Δx = 10, 20, 40); the smoothed κ has 0.55-0.59 × it
+    and the same |n|-weighted mean (what the CSF force integrates to) within 2e-3
+    (measured 1.2e-3 at R/Δx = 40)."""
+    R = 0.25
+    drop, matrix = circle_drop(R_over_dx, 0.1, rng, R, smoothing=True)
+    both = (drop, matrix)
+    core = [(pa.nflag > 0) & (pa.nmag * pa.h > 0.3) for pa in both]
+    raw = np.concatenate([pa.kappa[c] for pa, c in zip(both, core)]) * R
+    smooth = np.concatenate([pa.ksm[c] for pa, c in zip(both, core)]) * R
+    assert np.std(smooth) < 0.65 * np.std(raw), (np.std(smooth), np.std(raw))
+    f = [pa.nflag > 0 for pa in both]
+    w = np.concatenate([pa.nmag[c] for pa, c in zip(both, f)])
+    kraw = np.concatenate([pa.kappa[c] for pa, c in zip(both, f)])
+    ksm = np.concatenate([pa.ksm[c] for pa, c in zip(both, f)])
+    assert abs(np.sum(ksm * w) / np.sum(kraw * w) - 1.0) < 2e-3
+    for pa in both:
+        assert np.all(pa.ksm[pa.nflag == 0] == 0.0)
+
+
+def test_curvature_smoothing_reproduces_a_constant():
+    n = 30
+    dx = 1.0 / n
+    x, y = lattice(n, dx, 0.1, np.random.default_rng(3))
+    pa = fluid_array('fluid', x, y, dx, color=0.0)
+    pa.nflag[:] = (np.abs(y - 0.5) < 0.2).astype(float)
+    pa.nmag[:] = 1.0 + x          # any positive weights
+    pa.kappa[:] = np.where(pa.nflag > 0, 3.7, 99.0)   # unreliable ones must not count
+    evaluate([pa], [Group(equations=[CurvatureSmoothing(dest='fluid', sources=['fluid'])])],
+             KERNEL)
+    f = pa.nflag > 0
+    assert np.allclose(pa.ksm[f], 3.7, rtol=1e-12)
+    assert np.all(pa.ksm[~f] == 0.0)
