@@ -29,6 +29,11 @@ slip). The substrate's dummy particles take the fluid's extrapolated colour and 
 at θ_D (``--no-wall-color``: without, the colour-gradient and curvature sums stop at the
 wall; measured on the 90° half-disc at R0/Δx = 10: 93.7° instead of 89.3°).
 
+The CSF force takes the smoothed curvature by default (``--no-curvature-smoothing``:
+the particle's own κ): the equilibrium cap has one curvature, and with the raw κ the
+CSF's spurious current keeps the R0/Δx = 20 drop from coming to rest (θ_D = 50°: 58° ±
+6° instead of 51.2° ± 0.2°).
+
 The gas: the equilibrium shape does not depend on it without gravity (and only through
 Δρ with it); it sets how fast the drop gets there and damps it. A gas-free variant (the
 free surface's own CSF) is not included: its one-sided curvature on the lattice is too
@@ -62,7 +67,7 @@ class SessileDrop(MpsphCase):
     history_every = 50
     # defaults a subclass may change (one place)
     defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
-                    substrate='slip')
+                    substrate='slip', curvature_smoothing=True)
 
     def add_case_options(self, group):
         d = self.defaults
@@ -165,6 +170,7 @@ class SessileDrop(MpsphCase):
                     width=self.width, height=self.H, substrate=self.substrate,
                     c0=self.c0, c_ratio=self.c_ratio,
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
+                    curvature_smoothing=self.scheme.curvature_smoothing,
                     density=self.scheme.density, kernel=self.scheme.kernel,
                     hdx=self.scheme.hdx)
 
@@ -180,6 +186,10 @@ class SessileDrop(MpsphCase):
                   Phase('gas', self.rho_g, self.mu_l / self.mu_ratio, self.c0 * self.c_ratio)]
         times = list(np.linspace(self.t_end / N_OUTPUTS, self.t_end, N_OUTPUTS))
         ww = None if self.wetting_width is None else self.wetting_width * self.dx
+        if self.options.curvature_smoothing is None:
+            # an equilibrium shape: the smoothed curvature lets it come to rest
+            # (docs/benchmarks, "Wetting")
+            self.scheme.configure(curvature_smoothing=self.defaults['curvature_smoothing'])
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
                               pressure_gradient=self.pressure_gradient(),
                               sigma={('liquid', 'gas'): self.sigma},

@@ -26,6 +26,7 @@ Groups per evaluation (only the ones a scene needs are built):
    ``curvature_smoothing`` the curvature is a group of its own (``curvature``)
    before this one, whose pass then averages the neighbours' κ.
 """
+import argparse
 import math
 
 import numpy as np
@@ -371,10 +372,11 @@ class ThetaWCSPHScheme(Scheme):
         group.add_argument('--no-csf-density-scaling', action='store_false',
                            dest='csf_density_scaling', default=None,
                            help="Switch off Brackbill's ρ/<ρ> CSF scaling.")
-        group.add_argument('--curvature-smoothing', action='store_true',
+        group.add_argument('--curvature-smoothing', action=argparse.BooleanOptionalAction,
                            dest='curvature_smoothing', default=None,
                            help='Interface-weighted Shepard average of the curvature '
-                                'before the CSF force (one neighbour pass more).')
+                                'before the CSF force (one neighbour pass more; default '
+                                'off, on in the sessile drop).')
         group.add_argument('--no-wall-color', action='store_false', dest='wall_color',
                            default=None,
                            help='Wetting walls without a colour of their own: the colour '
