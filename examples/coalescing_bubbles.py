@@ -33,6 +33,9 @@ class CoalescingBubbles(RisingBubble):
     title = 'Two bubbles rising in line and merging: merge time, S(t) (walls, 2D)'
     runtime = '7 minutes'
     nx_default = 40
+    # measured with the harmonic-mean viscous term alone (the transpose term is
+    # validated on Hysing's bubble only): --viscous-transpose switches it on
+    viscous_transpose_default = False
 
     def add_case_options(self, group):
         super().add_case_options(group)

@@ -72,6 +72,10 @@ class RisingBubble(MpsphCase):
     nx_help = 'particles across the width'
     nx_range = (8, 1000)
     history_every = 20
+    # the full viscous stress across the viscosity jump (ViscousTransposeTerm): with
+    # the harmonic-mean term alone Hysing's bubble rises 4.5 % too fast and flattens
+    # 3 % too much at nx 40 (docs/benchmarks, "Buoyancy-driven interfaces")
+    viscous_transpose_default = True
 
     def add_case_options(self, group):
         h = HYSING_CASE1
@@ -153,7 +157,8 @@ class RisingBubble(MpsphCase):
                     c_ratio=self.c_ratio, t_end=self.t_end,
                     **bubble_numbers(self.rho1, self.mu1, self.sigma, self.g, d),
                     density=self.scheme.density, pressure=self.scheme.pressure,
-                    p_b=self.scheme.p_b, kernel=self.scheme.kernel, hdx=self.scheme.hdx)
+                    p_b=self.scheme.p_b, kernel=self.scheme.kernel, hdx=self.scheme.hdx,
+                    viscous_transpose=self.scheme.viscous_transpose)
 
     # -- scheme and particles -----------------------------------------------
     def create_scheme(self):
@@ -167,6 +172,8 @@ class RisingBubble(MpsphCase):
                         self.c0 * self.c_ratio),
                   Phase('liquid', self.rho1, self.mu1, self.c0)]
         times = list(np.arange(1, int(round(self.t_end / OUTPUT_EVERY)) + 1) * OUTPUT_EVERY)
+        if self.options.viscous_transpose is None:
+            self.scheme.configure(viscous_transpose=self.viscous_transpose_default)
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
                               sigma={('bubble', 'liquid'): self.sigma},
                               slip_walls=['side'] if self.side_walls == 'slip' else [],

@@ -182,3 +182,89 @@ class BodyAcceleration(Equation):
         d_au[d_idx] += self.gx
         d_av[d_idx] += self.gy
         d_aw[d_idx] += self.gz
+
+
+class ViscousTransposeTerm(Equation):
+    r"""**The variable-viscosity part of the viscous stress, (∇u)ᵀ·∇μ**
+
+    The harmonic-mean term (:class:`ViscousForceHarmonicMean`) discretises
+    :math:`\nabla\cdot(\mu\nabla\mathbf{u})`; the Newtonian stress of an
+    incompressible fluid is :math:`\nabla\cdot(\mu(\nabla\mathbf{u} +
+    \nabla\mathbf{u}^T))`, and with :math:`\nabla\cdot\mathbf{u} = 0` the
+    difference is
+
+    .. math::
+
+        \frac{d u_{a,j}}{dt} \mathrel{+}= \frac{1}{\rho_a}
+        (\partial_i\mu)_a\,(\partial_j u_i)_a ,
+
+    zero where μ is uniform and a surface force :math:`[\mu]\,(\nabla
+    \mathbf{u})^T\cdot\hat{\mathbf{n}}` across an interface between fluids
+    of different viscosity (the tangential stress balance there needs it:
+    without it the interface transmits :math:`[\mu\,\partial_n u_t] = 0`
+    instead of :math:`[\mu(\partial_n u_t + \partial_t u_n)] = 0`; layered
+    shear flows, where :math:`\partial_t u_n = 0`, do not see the difference).
+    Both gradients are difference forms with the renormalised volume of
+    :class:`mpsph.equations.interface.ColorGradientNumberDensity`, summed in
+    the force pass over the viscous fluids: ∇μ vanishes identically
+    wherever the neighbours share the particle's μ, so the term acts only
+    within a kernel of the interface. Not pairwise antisymmetric.
+
+    Properties: ``d_gxx … d_gzz`` (d_gij = ∂u_i/∂x_j), ``d_gmx, d_gmy, d_gmz``,
+    ``d_gden``, ``d_u, d_v, d_w``, ``d_mu``, ``d_rho``, ``s_u, s_v, s_w``, ``s_mu``,
+    ``d_au, d_av, d_aw``.
+    """
+
+    def __init__(self, dest, sources, dim=2):
+        self.dim = dim
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_gxx, d_gxy, d_gxz, d_gyx, d_gyy, d_gyz, d_gzx, d_gzy,
+                   d_gzz, d_gmx, d_gmy, d_gmz, d_gden):
+        d_gxx[d_idx] = 0.0
+        d_gxy[d_idx] = 0.0
+        d_gxz[d_idx] = 0.0
+        d_gyx[d_idx] = 0.0
+        d_gyy[d_idx] = 0.0
+        d_gyz[d_idx] = 0.0
+        d_gzx[d_idx] = 0.0
+        d_gzy[d_idx] = 0.0
+        d_gzz[d_idx] = 0.0
+        d_gmx[d_idx] = 0.0
+        d_gmy[d_idx] = 0.0
+        d_gmz[d_idx] = 0.0
+        d_gden[d_idx] = 0.0
+
+    def loop(self, d_idx, d_gxx, d_gxy, d_gxz, d_gyx, d_gyy, d_gyz, d_gzx, d_gzy, d_gzz,
+             d_gmx, d_gmy, d_gmz, d_gden, d_u, d_v, d_w, d_mu, s_idx, s_u, s_v, s_w,
+             s_mu, DWIJ, XIJ):
+        du = s_u[s_idx] - d_u[d_idx]
+        dv = s_v[s_idx] - d_v[d_idx]
+        dw = s_w[s_idx] - d_w[d_idx]
+        dmu = s_mu[s_idx] - d_mu[d_idx]
+        d_gxx[d_idx] += du * DWIJ[0]
+        d_gxy[d_idx] += du * DWIJ[1]
+        d_gxz[d_idx] += du * DWIJ[2]
+        d_gyx[d_idx] += dv * DWIJ[0]
+        d_gyy[d_idx] += dv * DWIJ[1]
+        d_gyz[d_idx] += dv * DWIJ[2]
+        d_gzx[d_idx] += dw * DWIJ[0]
+        d_gzy[d_idx] += dw * DWIJ[1]
+        d_gzz[d_idx] += dw * DWIJ[2]
+        d_gmx[d_idx] += dmu * DWIJ[0]
+        d_gmy[d_idx] += dmu * DWIJ[1]
+        d_gmz[d_idx] += dmu * DWIJ[2]
+        d_gden[d_idx] -= XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
+
+    def post_loop(self, d_idx, d_gxx, d_gxy, d_gxz, d_gyx, d_gyy, d_gyz, d_gzx, d_gzy,
+                  d_gzz, d_gmx, d_gmy, d_gmz, d_gden, d_rho, d_au, d_av, d_aw):
+        if d_gden[d_idx] > 1e-12:
+            vol = self.dim / d_gden[d_idx]
+            fac = vol * vol / d_rho[d_idx]
+            mx = d_gmx[d_idx]
+            my = d_gmy[d_idx]
+            mz = d_gmz[d_idx]
+            # f_j = (∂_i μ)(∂_j u_i)
+            d_au[d_idx] += fac * (mx * d_gxx[d_idx] + my * d_gyx[d_idx] + mz * d_gzx[d_idx])
+            d_av[d_idx] += fac * (mx * d_gxy[d_idx] + my * d_gyy[d_idx] + mz * d_gzy[d_idx])
+            d_aw[d_idx] += fac * (mx * d_gxz[d_idx] + my * d_gyz[d_idx] + mz * d_gzz[d_idx])

@@ -17,7 +17,8 @@ Groups per evaluation (only the ones a scene needs are built):
    state; the colour gradient and unit normal on the two surface-tension phases.
 2. ``walls``: wall pressure and no-slip velocity extrapolated from the fluids
    (only when there are walls; wall particles only).
-3. ``forces``: pressure, viscous (harmonic mean; skipped where μ = 0), wall
+3. ``forces``: pressure, viscous (harmonic mean, optionally with the (∇u)ᵀ·∇μ
+   term; skipped where μ = 0), wall
    no-slip, curvature and CSF, body force; the continuity equation and δ-SPH in
    the continuity variant. The curvature shares this neighbour pass (it needs
    the neighbours' n̂ from group 1 and only the particle's own κ is used by
@@ -42,7 +43,7 @@ from mpsph.equations.interface import (
     SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
-    ViscousForceHarmonicMean, ViscousForceWallNoSlip)
+    ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.equations.wetting import ContactAngleNormal, WallColorExtrapolation
 from mpsph.schemes import register_scheme
@@ -58,6 +59,8 @@ FLUID_PROPS = [
     'w0', 'au', 'av', 'aw']
 INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
                    'kappa', 'kden', 'knn', 'cden', 'ksm', 'kw']
+VISCOUS_TRANSPOSE_PROPS = ['gxx', 'gxy', 'gxz', 'gyx', 'gyy', 'gyz', 'gzx', 'gzy', 'gzz',
+                           'gmx', 'gmy', 'gmz', 'gden']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
 WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
@@ -172,6 +175,12 @@ class ThetaWCSPHScheme(Scheme):
         40 fall 4.8 × and the sessile drops come to rest; it biases strongly
         deformed interfaces that are only a few h across (Hysing's bubble at
         R/Δx = 5: c_min −9 % against −2 %). Measured in ``docs/benchmarks``.
+    viscous_transpose : bool
+        Add the (∇u)ᵀ·∇μ part of the Newtonian stress
+        (:class:`mpsph.equations.momentum.ViscousTransposeTerm`) to the
+        harmonic-mean term, in the force pass of every viscous phase, when the
+        phases' viscosities differ (default off; on in the rising bubble: Hysing's
+        V_c,max +4.5 → +1.5 %, c_min −3.0 → −0.4 % at nx 40).
     free_surface : bool
         Single phase only: Shepard-corrected Θ for a free surface (default:
         on for one phase).
@@ -190,7 +199,7 @@ class ThetaWCSPHScheme(Scheme):
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
                  wetting_width=None, wall_color=True, curvature_smoothing=False,
-                 tf=1.0, pfreq=None):
+                 viscous_transpose=False, tf=1.0, pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.slip_walls = list(slip_walls)
@@ -212,6 +221,7 @@ class ThetaWCSPHScheme(Scheme):
         self.wetting_width = wetting_width
         self.wall_color = wall_color
         self.curvature_smoothing = curvature_smoothing
+        self.viscous_transpose = viscous_transpose
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -377,6 +387,10 @@ class ThetaWCSPHScheme(Scheme):
                            help='Interface-weighted Shepard average of the curvature '
                                 'before the CSF force (one neighbour pass more; default '
                                 'off, on in the sessile drop).')
+        group.add_argument('--viscous-transpose', action=argparse.BooleanOptionalAction,
+                           dest='viscous_transpose', default=None,
+                           help='Add the (∇u)ᵀ·∇μ part of the viscous stress where the '
+                                'viscosity varies (default off).')
         group.add_argument('--no-wall-color', action='store_false', dest='wall_color',
                            default=None,
                            help='Wetting walls without a colour of their own: the colour '
@@ -387,7 +401,7 @@ class ThetaWCSPHScheme(Scheme):
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
                   'normal_epsilon', 'csf_density_scaling', 'wall_color',
-                  'curvature_smoothing'):
+                  'curvature_smoothing', 'viscous_transpose'):
             v = getattr(options, k, None)
             if v is not None:
                 kw[k] = v
@@ -465,6 +479,8 @@ class ThetaWCSPHScheme(Scheme):
                 props += INTERFACE_PROPS
             if self.shepard:
                 props.append('shep')
+            if self.viscous_transpose:
+                props += VISCOUS_TRANSPOSE_PROPS
             if self.contact_angle and name in self.interface[:2]:
                 props += WETTING_PROPS
             return props
@@ -602,6 +618,8 @@ class ThetaWCSPHScheme(Scheme):
             g3.append(pressure_cls(dest=name, sources=everything))
             if ph.mu > 0:
                 g3.append(ViscousForceHarmonicMean(dest=name, sources=viscous))
+                if self.viscous_transpose and len({p.mu for p in self.phases}) > 1:
+                    g3.append(ViscousTransposeTerm(dest=name, sources=viscous, dim=self.dim))
                 no_slip = [w for w in walls if w not in self.slip_walls]
                 if no_slip:
                     g3.append(ViscousForceWallNoSlip(dest=name, sources=no_slip))

@@ -71,13 +71,15 @@ def test_heated_cavity_ra1e5_at_40_across(tmp_path):
     assert res['metrics']['nu_imbalance'] < 0.01
 
 
-def test_rising_bubble_first_rise_velocity_peak_within_6_percent_at_nx_20(tmp_path):
+def test_rising_bubble_first_rise_velocity_peak_within_3_percent_at_nx_20(tmp_path):
     """Hysing et al. (2009) case 1 at 5 particles per radius, to t = 1.5 (the peak is at
-    t = 0.92). Measured: V_c,max = 0.2518 (+4.2 %), averaged over the acoustic period
-    0.2480 (+2.6 %) at t = 0.94; full run to t = 3: y_c(3) +0.64 %."""
+    t = 0.92). Measured (full stress, the case's default): V_c,max = 0.2454 (+1.5 %),
+    averaged over the acoustic period +0.18 %; full run to t = 3: y_c(3) +0.60 %. With
+    the harmonic-mean term alone (--no-viscous-transpose): +4.2 % and +2.6 %."""
     res, _ = run_cli('rising_bubble', ['--nx', '20', '--t-end', '1.5'], tmp_path)
-    assert res['errors']['V_c_max'] < 0.06, res['errors']
-    assert res['errors']['V_c_max_filtered'] < 0.04, res['errors']
+    assert res['parameters']['viscous_transpose']
+    assert res['errors']['V_c_max'] < 0.03, res['errors']
+    assert res['errors']['V_c_max_filtered'] < 0.02, res['errors']
     assert 0.75 < res['metrics']['t_V_c_max_filtered'] < 1.15
     assert abs(res['metrics']['area_change']) < 0.03
 
