@@ -58,6 +58,8 @@ PLAN = {
     'rising_bubble': ([('Hysing 1', []),
                        ('Hysing 1, continuity', ['--density', 'continuity']),
                        ('Hysing 1, no CSF density scaling', ['--no-csf-density-scaling']),
+                       ('Hysing 1, harmonic-mean viscous term only',
+                        ['--no-viscous-transpose']),
                        ('Bhaga C 1000:1', bhaga(243, 266)),    # = Hua et al. 2008's case
                        ('Bhaga A 1000:1', bhaga(17.7, 711)),
                        ('Bhaga B 1000:1', bhaga(32.2, 8.2e-4)),
@@ -95,6 +97,7 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('heated_cavity', 'Ra 1e6, Boussinesq', 80),
         ('rising_bubble', 'Hysing 1, continuity', 80),
         ('rising_bubble', 'Hysing 1, no CSF density scaling', 80),
+        ('rising_bubble', 'Hysing 1, harmonic-mean viscous term only', 80),
         ('rising_bubble', 'Bhaga C 1000:1', 80), ('rising_bubble', 'Bhaga A 1000:1', 80),
         ('rising_bubble', 'Bhaga B 1000:1', 80), ('rising_bubble', 'Bhaga D 1000:1', 80)} | {
         ('sessile_drop', v, 40) for v in ('theta 30', 'theta 90', 'theta 150',
