@@ -179,6 +179,15 @@ class RisingBubble(MpsphCase):
                               slip_walls=['side'] if self.side_walls == 'slip' else [],
                               tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=times)
+        lim = self.scheme.dt_limits()
+        if not getattr(self, '_told', False) and 'viscous_transpose' in lim and \
+                lim['viscous_transpose'] < min(
+                v for k, v in lim.items() if k != 'viscous_transpose'):
+            others = min(v for k, v in lim.items() if k != 'viscous_transpose')
+            print(f"mpsph: the (∇u)ᵀ·∇μ term's time-step limit binds: the step is "
+                  f"{others / lim['viscous_transpose']:.1f} × smaller than without it "
+                  "(--no-viscous-transpose switches it off)")
+            self._told = True
 
     def bubble_centres(self):
         """Initial bubble centres (x, y), all of radius ``self.radius``."""

@@ -21,10 +21,12 @@ from mpsph.cli import run_in_subprocess
 
 def bhaga(eo, mo):
     """Options of a Bhaga & Weber (1981) bubble at the lecture's ratios, d = 0.5 in a
-    4d × 8d box (gas sound speed 10 × the liquid's)."""
+    4d × 8d box (gas sound speed 10 × the liquid's), with the harmonic-mean viscous
+    term alone: the (∇u)ᵀ·∇μ term's explicit limit would take a 3 × (C) to 28 × (A)
+    smaller step at 1000:1 with μ 100:1."""
     return ['--eo', f'{eo:g}', '--mo', f'{mo:g}', '--density-ratio', '1000',
             '--viscosity-ratio', '100', '--width', '2', '--height', '4', '--centre-y', '0.75',
-            '--c-ratio', '10']
+            '--c-ratio', '10', '--no-viscous-transpose']
 
 
 # case: (list of (label, extra args)), resolutions, keys to tabulate (errors, or

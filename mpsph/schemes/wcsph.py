@@ -180,7 +180,10 @@ class ThetaWCSPHScheme(Scheme):
         (:class:`mpsph.equations.momentum.ViscousTransposeTerm`) to the
         harmonic-mean term, in the force pass of every viscous phase, when the
         phases' viscosities differ (default off; on in the rising bubble: Hysing's
-        V_c,max +4.5 → +1.5 %, c_min −3.0 → −0.4 % at nx 40).
+        V_c,max +4.5 → +1.5 %, c_min −3.0 → −0.4 % at nx 40). Explicit, with its own
+        time-step limit 0.125 h² ρ_min/Δμ: the interface force reaches the light
+        phase's particles, so a light phase beside a much more viscous heavy one
+        (1000:1 with μ 100:1) takes a far smaller step.
     free_surface : bool
         Single phase only: Shepard-corrected Θ for a free surface (default:
         on for one phase).
@@ -343,11 +346,21 @@ class ThetaWCSPHScheme(Scheme):
                 for p in self.phases)
         if g > 0:
             lim['body_force'] = 0.25 * math.sqrt(h / g)
+        if self.transpose_active():
+            # the interface force [μ](∇u)ᵀ·n̂ acts on the light phase too: a viscous
+            # limit with the jump of μ over the smallest density
+            mus = [p.mu for p in self.phases if p.mu > 0]
+            lim['viscous_transpose'] = (0.125 * h * h * min(p.rho0 for p in self.phases) /
+                                        (max(mus) - min(mus)))
         if self.interface is not None:
             a, b, s = self.interface
             rho_bar = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
             lim['capillary'] = 0.25 * math.sqrt(rho_bar * h ** 3 / (2 * math.pi * s))
         return lim
+
+    def transpose_active(self):
+        """Whether the (∇u)ᵀ·∇μ term is built: asked for, and viscous phases differ in μ."""
+        return self.viscous_transpose and len({p.mu for p in self.phases if p.mu > 0}) > 1
 
     def get_timestep(self):
         return self.dt_factor * min(self.dt_limits().values())
@@ -618,7 +631,7 @@ class ThetaWCSPHScheme(Scheme):
             g3.append(pressure_cls(dest=name, sources=everything))
             if ph.mu > 0:
                 g3.append(ViscousForceHarmonicMean(dest=name, sources=viscous))
-                if self.viscous_transpose and len({p.mu for p in self.phases}) > 1:
+                if self.transpose_active():
                     g3.append(ViscousTransposeTerm(dest=name, sources=viscous, dim=self.dim))
                 no_slip = [w for w in walls if w not in self.slip_walls]
                 if no_slip:
