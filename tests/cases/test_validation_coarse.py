@@ -96,13 +96,16 @@ def test_rayleigh_taylor_linear_growth_within_20_percent_at_nx_32(tmp_path):
 
 def test_sessile_drop_angle_at_nx_10_and_its_symmetry(tmp_path):
     """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10 (the angle is
-    steady from t ≈ 4 at this resolution). Measured: apparent angle 52.9° at t = 10
-    (52.7° over t = 15–20), height +3.0 % against the cap of the drop's area (the 2° / 2 %
-    goals are not met: see docs/benchmarks); without the wall colour (--no-wall-color)
-    55.2° at t = 20. The bound asserted is what nx = 10 gives, with margin."""
+    steady from t ≈ 4 at this resolution). Measured (smoothed curvature, the case's
+    default): apparent angle 52.6° over the last quarter (52.5° at t = 10), height
+    +2.7 % against the cap of the drop's area (the 2° / 2 % goals are met at nx 20, not
+    at this resolution: see docs/benchmarks); raw curvature 52.9° / +3.0 %, without the
+    wall colour (--no-wall-color) 55.2° at t = 20. The bound asserted is what nx = 10
+    gives, with margin."""
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path)
     m = res['metrics']
-    assert abs(m['theta_fit'] - 50.0) < 5.0, m['theta_fit']
-    assert res['errors']['height'] < 0.06, res['errors']
+    assert res['parameters']['curvature_smoothing']
+    assert abs(m['theta_fit'] - 50.0) < 4.0, m['theta_fit']
+    assert res['errors']['height'] < 0.05, res['errors']
     # a symmetric start stays symmetric
     assert m['centroid_drift'] < 1e-6 and m['angle_asymmetry'] < 1e-3
