@@ -35,7 +35,7 @@ class CoalescingBubbles(RisingBubble):
     nx_default = 40
     # measured with the harmonic-mean viscous term alone (the transpose term is
     # validated on Hysing's bubble only): --viscous-transpose switches it on
-    viscous_transpose_default = False
+    scheme_defaults = {}
 
     def add_case_options(self, group):
         super().add_case_options(group)

@@ -75,7 +75,7 @@ class RisingBubble(MpsphCase):
     # the full viscous stress across the viscosity jump (ViscousTransposeTerm): with
     # the harmonic-mean term alone Hysing's bubble rises 4.5 % too fast and flattens
     # 3 % too much at nx 40 (docs/benchmarks, "Buoyancy-driven interfaces")
-    viscous_transpose_default = True
+    scheme_defaults = {'viscous_transpose': True}
 
     def add_case_options(self, group):
         h = HYSING_CASE1
@@ -172,22 +172,11 @@ class RisingBubble(MpsphCase):
                         self.c0 * self.c_ratio),
                   Phase('liquid', self.rho1, self.mu1, self.c0)]
         times = list(np.arange(1, int(round(self.t_end / OUTPUT_EVERY)) + 1) * OUTPUT_EVERY)
-        if self.options.viscous_transpose is None:
-            self.scheme.configure(viscous_transpose=self.viscous_transpose_default)
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
                               sigma={('bubble', 'liquid'): self.sigma},
                               slip_walls=['side'] if self.side_walls == 'slip' else [],
                               tf=self.t_end, pfreq=10 ** 9)
         self.scheme.configure_solver(output_at_times=times)
-        lim = self.scheme.dt_limits()
-        if not getattr(self, '_told', False) and 'viscous_transpose' in lim and \
-                lim['viscous_transpose'] < min(
-                v for k, v in lim.items() if k != 'viscous_transpose'):
-            others = min(v for k, v in lim.items() if k != 'viscous_transpose')
-            print(f"mpsph: the (∇u)ᵀ·∇μ term's time-step limit binds: the step is "
-                  f"{others / lim['viscous_transpose']:.1f} × smaller than without it "
-                  "(--no-viscous-transpose switches it off)")
-            self._told = True
 
     def bubble_centres(self):
         """Initial bubble centres (x, y), all of radius ``self.radius``."""

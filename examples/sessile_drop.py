@@ -67,7 +67,10 @@ class SessileDrop(MpsphCase):
     history_every = 50
     # defaults a subclass may change (one place)
     defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
-                    substrate='slip', curvature_smoothing=True)
+                    substrate='slip')
+    # an equilibrium shape: the smoothed curvature lets it come to rest
+    # (docs/benchmarks, "Wetting")
+    scheme_defaults = {'curvature_smoothing': True}
 
     def add_case_options(self, group):
         d = self.defaults
@@ -186,10 +189,6 @@ class SessileDrop(MpsphCase):
                   Phase('gas', self.rho_g, self.mu_l / self.mu_ratio, self.c0 * self.c_ratio)]
         times = list(np.linspace(self.t_end / N_OUTPUTS, self.t_end, N_OUTPUTS))
         ww = None if self.wetting_width is None else self.wetting_width * self.dx
-        if self.options.curvature_smoothing is None:
-            # an equilibrium shape: the smoothed curvature lets it come to rest
-            # (docs/benchmarks, "Wetting")
-            self.scheme.configure(curvature_smoothing=self.defaults['curvature_smoothing'])
         self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
                               pressure_gradient=self.pressure_gradient(),
                               sigma={('liquid', 'gas'): self.sigma},

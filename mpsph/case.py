@@ -50,6 +50,9 @@ class MpsphCase(Application):
     nx_help = 'particles across the characteristic length'
     nx_range = (4, 2000)
     history_every = 10
+    # scheme options the case sets where the command line leaves them unset
+    # (``--[no-]OPTION`` still decides): {option: value}
+    scheme_defaults = {}
 
     # -- options ---------------------------------------------------------
     def initialize(self):
@@ -68,6 +71,11 @@ class MpsphCase(Application):
     def consume_user_options(self):
         lo, hi = self.nx_range
         self.nx = int(check_range('nx', self.options.nx, lo=lo, hi=hi))
+        # PySPH has let the scheme consume its own options first
+        unset = {k: v for k, v in self.scheme_defaults.items()
+                 if getattr(self.options, k, None) is None}
+        if unset:
+            self.scheme.configure(**unset)
         self.consume_case_options()
 
     def consume_case_options(self):

@@ -492,7 +492,7 @@ class ThetaWCSPHScheme(Scheme):
                 props += INTERFACE_PROPS
             if self.shepard:
                 props.append('shep')
-            if self.viscous_transpose:
+            if self.transpose_active():
                 props += VISCOUS_TRANSPOSE_PROPS
             if self.contact_angle and name in self.interface[:2]:
                 props += WETTING_PROPS
@@ -538,6 +538,13 @@ class ThetaWCSPHScheme(Scheme):
         if extra_steppers:
             steppers.update(extra_steppers)
         cls = integrator_cls or PECIntegrator
+        lim = self.dt_limits()
+        others = min(v for k, v in lim.items() if k != 'viscous_transpose')
+        if lim.get('viscous_transpose', others) < others and not getattr(self, '_told', 0):
+            self._told = 1      # once: the command line may be processed twice
+            print(f"mpsph: the (∇u)ᵀ·∇μ term's time-step limit binds: the step is "
+                  f"{others / lim['viscous_transpose']:.1f} × smaller than without it "
+                  "(--no-viscous-transpose switches it off)")
         kw.setdefault('dt', self.get_timestep())
         kw.setdefault('tf', self.tf)
         if self.pfreq is not None:
@@ -610,7 +617,9 @@ class ThetaWCSPHScheme(Scheme):
         smooth = bool(st) and self.curvature_smoothing
         if smooth:
             # 2b. the curvature in a pass of its own: the smoothing in the force
-            # pass needs the neighbours' finished κ
+            # pass needs the neighbours' finished κ. Real particles only: a periodic
+            # ghost keeps the κ copied from its real particle at the domain update
+            # (a ghost's own sum would lack the n̂ beyond the ghost layer)
             groups.append(Group(equations=[
                 CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
                                       dim=self.dim) for name in st_phases],
