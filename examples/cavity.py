@@ -3,7 +3,9 @@
 Unit square cavity, lid y = L sliding at u = U, no-slip walls, Re = UL/ν
 (lecture: Pozorski & Wawreńczuk, JTAM 2002; Szewc et al., IJNME 2012). Schemes
 (``--scheme``): ``isph`` (default; ``--correction single|double``) and
-``wcsph`` (the Θ scheme, single phase, c0 = 10 U). Walls (``--walls``):
+``wcsph`` (the Θ scheme, single phase, c0 = 10 U). ISPH shifts particles
+(Fickian, Lind et al. 2012, ``--shift 2`` by default; ``--shift 0`` is the
+lecture's scheme, which pairs particles and, at Re 1000, blows up). Walls (``--walls``):
 ``dummy`` (wall particles with prescribed velocity) or ``ghost`` (the lecture's
 mirror particles, ISPH, CPU).
 
@@ -36,6 +38,11 @@ def ghia_centrelines(re):
     x, v = get_v_vs_x()
     return {'y': np.asarray(y), 'u': np.asarray(u[re]),
             'x': np.asarray(x), 'v': np.asarray(v[re])}
+
+
+# ISPH: Fickian shifting A = 2 (Lind et al. 2012) unless --shift says otherwise
+# (--shift 0 is the lecture's scheme; its error and failures are in docs/validation)
+ISPH_SHIFT = 2.0
 
 
 class LidDrivenCavity(MpsphCase):
@@ -94,7 +101,7 @@ class LidDrivenCavity(MpsphCase):
                  kernel=s.kernel, hdx=s.hdx, dt=s.get_timestep())
         if self.method == 'isph':
             p.update(correction=s.correction, tolerance=s.tolerance,
-                     max_iterations=s.max_iterations)
+                     max_iterations=s.max_iterations, shift=s.shift)
         else:
             p.update(c0=self.c0)
         return p
@@ -119,6 +126,8 @@ class LidDrivenCavity(MpsphCase):
             self.scheme.configure(phases=[Phase('fluid', 1.0, self.mu, self.c0)],
                                   dx=self.dx, tf=self.t_end, pfreq=10 ** 9, **kw)
         else:
+            if getattr(self.options, 'shift', None) is None:
+                kw['shift'] = ISPH_SHIFT
             self.scheme.configure(dx=self.dx, mu=self.mu, u_ref=self.U, walls=walls,
                                   wall_model=self.wall_model, hdx=1.0, tf=self.t_end,
                                   pfreq=10 ** 9, **kw)

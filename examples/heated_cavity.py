@@ -2,7 +2,10 @@
 
 Unit square, hot wall x = 0 (T = 1), cold wall x = 1 (T = 0), adiabatic top and
 bottom, no slip, gravity −y; ISPH (``--correction``) with the lecture's
-harmonic-mean conduction and dummy walls. Units: L = ΔT = ρ0 = c_p = 1 and
+harmonic-mean conduction, dummy walls and Fickian particle shifting (Lind et al.
+2012, ``--shift 2`` by default; ``--shift 0`` is the lecture's scheme, whose
+particles pair: its summation density then sits 2.8 % above ρ0 and Nu 8 % low
+at nx 40). Units: L = ΔT = ρ0 = c_p = 1 and
 gβΔT = 1 (free-fall velocity 1), so ν = (Pr/Ra)^½ and α = (Ra Pr)^-½.
 
 ``--ga 0`` (default): Boussinesq, du/dt = −∇δp/ρ0 + νΔu − βgδT. ``--ga G > 0``:
@@ -13,7 +16,11 @@ its density).
 
 Metrics: mean Nu of the hot and the cold wall from the discrete wall heat flow
 (``WallHeatFlux``: Σ q/(kΔT); equal by the problem's centro-symmetry),
-averaged over the last quarter of the run (and its standard deviation), the
+averaged over the last quarter of the run (and its standard deviation); the
+cavity-mean Nu = 1 + ∫u(T − T0)dA/α (de Vahl Davis' N̄u, the same at steady state;
+``nu_volume``: a check on the wall flow, which on the pure-conduction cavity (Ra 10)
+reads 0.970 / 0.982 at nx 20 / 40 for an exactly linear T); the fluid's mean
+summation density − ρ0 (``density_excess``: particle pairing shows here); the
 local Nu(y) of the final state on the
 hot wall (the flow binned in y), u_max on x = 0.5 and v_max on y = 0.5 in units
 of α/L (PySPH's first-order ``Interpolator``); errors against de Vahl Davis for
@@ -38,6 +45,8 @@ class DifferentiallyHeatedCavity(MpsphCase):
     nx_help = 'particles across the cavity side'
     nx_range = (10, 1000)
     history_every = 50
+    # Fickian shifting A = 2 (Lind et al. 2012); --shift 0 is the lecture's scheme
+    scheme_defaults = {'shift': 2.0}
 
     def add_case_options(self, group):
         group.add_argument('--ra', type=float, default=1e5,
@@ -72,7 +81,7 @@ class DifferentiallyHeatedCavity(MpsphCase):
         return dict(nx=self.nx, ra=self.ra, pr=self.pr, ga=self.ga,
                     boussinesq=self.ga == 0, t_end=self.t_end, nu=self.nu,
                     alpha=self.alpha, correction=s.correction, kernel=s.kernel,
-                    hdx=s.hdx, dt=s.get_timestep(), tolerance=s.tolerance)
+                    hdx=s.hdx, dt=s.get_timestep(), tolerance=s.tolerance, shift=s.shift)
 
     def create_scheme(self):
         return ISPHProjectionScheme(fluid='fluid', walls=['hot', 'cold', 'wall'], dim=2)
@@ -95,8 +104,9 @@ class DifferentiallyHeatedCavity(MpsphCase):
         x, y = np.mgrid[dx / 2 - n * dx:1 + n * dx:dx, dx / 2 - n * dx:1 + n * dx:dx]
         x, y = x.ravel(), y.ravel()
         inside = (x > 0) & (x < 1) & (y > 0) & (y < 1)
-        band = (y > 0) & (y < 1)
-        hot, cold = band & (x < 0), band & (x > 1)
+        # the heated walls include the corner blocks: a fluid particle near a corner
+        # exchanges heat with the wall particles diagonally behind it as well
+        hot, cold = x < 0, x > 1
         other = ~(inside | hot | cold)
         s, k = self.scheme, self.alpha
         # heated walls: prescribed T_w, inward normal and depth behind the surface
@@ -116,12 +126,18 @@ class DifferentiallyHeatedCavity(MpsphCase):
         k = self.alpha
         return (float(np.sum(pa.qw[left])) / k, -float(np.sum(pa.qw[right])) / k)
 
+    def _nusselt_volume(self, pa):
+        """de Vahl Davis' cavity-mean Nu: 1 + ∫ u (T − T0) dA / (α ΔT) (L = ΔT = 1)."""
+        real = pa.tag == 0
+        vol = pa.m[real] / pa.rho[real]
+        return 1.0 + float(np.sum(vol * pa.u[real] * (pa.T[real] - 0.5))) / self.alpha
+
     def extra_history(self, solver):
         pa = self.particles[0]
         if pa.gpu is not None:
-            pa.gpu.pull('qw', 'x', 'tag')
+            pa.gpu.pull('qw', 'x', 'tag', 'u', 'T', 'm', 'rho')
         nu_hot, nu_cold = self._nusselt(pa)
-        return {'nu_hot': nu_hot, 'nu_cold': nu_cold,
+        return {'nu_hot': nu_hot, 'nu_cold': nu_cold, 'nu_volume': self._nusselt_volume(pa),
                 'ppe_iterations': float(pa.ppe[0]), 'ppe_residual': float(pa.ppe[1]),
                 'density_iterations': float(pa.ppe[2])}
 
@@ -130,6 +146,8 @@ class DifferentiallyHeatedCavity(MpsphCase):
         p = run['parameters']
         pa = last['arrays']['fluid']
         pa = pa.extract_particles(np.flatnonzero(pa.tag == 0))
+        # before the Interpolator, which overwrites the source array's rho
+        density_excess = float(np.mean(pa.rho) - 1.0)
         scale = math.sqrt(p['ra'] * p['pr'])            # free-fall -> α/L units
         k = p['alpha']
         hist = run['history']
@@ -140,6 +158,8 @@ class DifferentiallyHeatedCavity(MpsphCase):
         nu_hot = float(np.mean([h['nu_hot'] for h, keep in zip(hist, late) if keep]))
         nu_cold = float(np.mean([h['nu_cold'] for h, keep in zip(hist, late) if keep]))
         nu_std = float(np.std([h['nu_hot'] for h, keep in zip(hist, late) if keep]))
+        nu_vol = float(np.mean([h.get('nu_volume', np.nan)
+                                for h, keep in zip(hist, late) if keep]))
         nbin = max(10, p['nx'] // 2)
         edges = np.linspace(0, 1, nbin + 1)
         near = pa.x < 0.5
@@ -154,6 +174,8 @@ class DifferentiallyHeatedCavity(MpsphCase):
         v = ip.interpolate('v')[s.size:] * scale
         iu = int(np.argmax(u))
         metrics = {'nu_hot': nu_hot, 'nu_cold': nu_cold, 'nu_hot_std': nu_std,
+                   'nu_volume': nu_vol,
+                   'density_excess': density_excess,
                    'nu_imbalance': abs(nu_hot - nu_cold) / max(abs(nu_hot), 1e-30),
                    'nu_max': float(nu_local.max()),
                    'u_max': float(u[iu]), 'u_max_y': float(s[iu]),

@@ -80,6 +80,8 @@ def test_duplicate_names_and_no_phases():
     ('cavity', ['--nx', '5'], "'nx'"),
     ('cavity', ['--ppe-tolerance', '0.5'], "'tolerance'"),
     ('cavity', ['--cfl', '2'], "'cfl'"),
+    ('cavity', ['--shift', '-1'], "'shift' must satisfy 0.0 <= shift <= 10.0"),
+    ('heated_cavity', ['--shift', '11'], "'shift'"),
     ('cavity', ['--walls', 'ghost', '--scheme', 'wcsph'], 'isph only'),
     ('heated_cavity', ['--ra', '1'], "'ra'"),
     ('heated_cavity', ['--ga', '0.9'], "'ga'"),

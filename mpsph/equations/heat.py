@@ -182,10 +182,10 @@ class WallTemperatureDirichlet(Equation):
 
     .. math::
 
-        	ilde T_b = rac{\sum_f T_f W_{bf}}{\sum_f W_{bf}},\qquad
-        ar d_b = d_b + rac{\sum_f W_{bf}\,(\mathbf{x}_f - \mathbf{x}_b)\cdot
+        \tilde T_b = \frac{\sum_f T_f W_{bf}}{\sum_f W_{bf}},\qquad
+        \bar d_b = d_b + \frac{\sum_f W_{bf}\,(\mathbf{x}_f - \mathbf{x}_b)\cdot
         \mathbf{n}_b}{\sum_f W_{bf}},\qquad
-        T_b = T^w_b - (	ilde T_b - T^w_b)\,rac{d_b}{ar d_b},
+        T_b = T^w_b - (\tilde T_b - T^w_b)\,\frac{d_b}{\bar d_b},
 
     exact for a linear profile. Adami et al. (2012)'s mirror value
     2T_w − T̃_b (what this gives with d̄_b = d_b) puts the mirror point at the

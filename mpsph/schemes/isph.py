@@ -38,8 +38,9 @@ from mpsph.equations.heat import (HeatConductionHarmonicMean, ThermalBuoyancy,
 from mpsph.equations.isph import (
     CG_SIZE, DensityCorrectionDisplacement, DensityDeficitRHS, MirrorGhostCopy,
     MirrorGhostDensity, PPEMeanFreeRHS, PPEOperatorProduct, PPEStart,
-    PPEUpdateDirection, PPEUpdateSolution, PredictorAccelerationReset,
-    ProjectionPressureAcceleration, VelocityDivergenceRHS)
+    FickianShiftDisplacement, PPEUpdateDirection, PPEUpdateSolution,
+    PredictorAccelerationReset, ProjectionPressureAcceleration, ShiftTaylorCorrection,
+    VelocityDivergenceRHS)
 from mpsph.equations.momentum import (
     BodyAcceleration, ViscousForceHarmonicMean, ViscousForceWallNoSlip)
 from mpsph.equations.walls import WallExtrapolationAdami
@@ -53,7 +54,7 @@ WALL_MODELS = ('dummy', 'ghost')
 
 FLUID_PROPS = ['qw', 'kth', 'cp', 'theta', 'p', 'mu', 'x0', 'y0', 'z0', 'u0', 'v0', 'w0', 'au', 'av',
                'aw', 'ax', 'ay', 'az', 'ps', 'pc', 'rhs', 'rhop', 'pk', 'rr', 'zz',
-               'qq', 'diagk', 'dq', 'rz', 'r2', 'rhor', 'T', 'aT']
+               'qq', 'diagk', 'dq', 'rz', 'r2', 'rhor', 'T', 'aT', 'gcx', 'gcy', 'gcz']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg', 'ps', 'rhop', 'T',
               'Tw', 'kth', 'wnx', 'wny', 'wnz', 'wdist']
 
@@ -134,6 +135,11 @@ class ISPHProjectionScheme(Scheme):
     ppe_stride : int
         Stored PPE neighbours per particle (default: twice the lattice
         neighbour count within the kernel support), 8..2000.
+    shift : float
+        Coefficient A of the Fickian particle shifting δr = −A h|u|δt ∇C
+        (Lind et al. 2012; :class:`mpsph.equations.isph.FickianShiftDisplacement`),
+        0 (off, the lecture's scheme) .. 10; with it the velocity (and T) are
+        Taylor-corrected to the shifted position. Lind et al. use A = 2.
     """
 
     name = 'isph'
@@ -142,7 +148,7 @@ class ISPHProjectionScheme(Scheme):
                  u_ref=1.0, correction='double', wall_model='dummy',
                  gravity=(0.0, 0.0, 0.0), kernel='QuinticSpline', hdx=1.0, cfl=0.25,
                  dt_factor=1.0, tolerance=1e-4, max_iterations=2000, thermal=None,
-                 ppe_stride=None, tf=1.0, pfreq=None):
+                 ppe_stride=None, shift=0.0, tf=1.0, pfreq=None):
         self.fluid = fluid
         self.walls = list(walls)
         self.dx = dx
@@ -160,6 +166,7 @@ class ISPHProjectionScheme(Scheme):
         self.max_iterations = max_iterations
         self.thermal = thermal
         self.ppe_stride = ppe_stride
+        self.shift = shift
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[fluid], solids=self.walls, dim=dim)
@@ -179,6 +186,7 @@ class ISPHProjectionScheme(Scheme):
         check_range('dt_factor', self.dt_factor, lo=0.0, hi=2.0, lo_open=True)
         check_range('tolerance', self.tolerance, lo=0.0, hi=0.1, lo_open=True)
         check_range('max_iterations', self.max_iterations, lo=1, hi=100000)
+        check_range('shift', self.shift, lo=0.0, hi=10.0)
         check_positive('tf', self.tf)
         if self.dx is not None:
             check_positive('dx', self.dx)
@@ -261,10 +269,14 @@ class ISPHProjectionScheme(Scheme):
                            help='ISPH: cap on PCG iterations per solve.')
         group.add_argument('--cfl', type=float, default=None,
                            help='ISPH: dt <= cfl*h/U, (0, 1].')
+        group.add_argument('--shift', type=float, default=None,
+                           help='ISPH: Fickian particle shifting coefficient A '
+                                '(Lind et al. 2012: 2), 0 (off) .. 10.')
 
     def consume_user_options(self, options):
         kw = {k: getattr(options, k) for k in ('correction', 'tolerance',
-                                              'max_iterations', 'cfl', 'kernel')
+                                              'max_iterations', 'cfl', 'kernel',
+                                              'shift')
               if getattr(options, k, None) is not None}
         self.configure(**kw)
 
@@ -297,7 +309,8 @@ class ISPHProjectionScheme(Scheme):
         their count ``nnz`` and the mirror ghosts' originals ``orig`` (integers)."""
         for prop, kind, stride in (('kcoef', 'double', self.stride),
                                    ('kcol', 'int', self.stride), ('nnz', 'int', 1),
-                                   ('orig', 'int', 1)):
+                                   ('orig', 'int', 1), ('gradv', 'double', 9),
+                                   ('gradt', 'double', 3)):
             if prop not in pa.properties:
                 pa.add_property(prop, type=kind, stride=stride)
                 if prop == 'orig':
@@ -340,7 +353,9 @@ class ISPHProjectionScheme(Scheme):
         if extra_steppers:
             steppers.update(extra_steppers)
         if integrator_cls is None:
-            integrator_cls = (ISPHDensityCorrectedIntegrator if self.correction == 'double'
+            # a third evaluation (at xⁿ⁺¹) for the density correction and/or the shift
+            integrator_cls = (ISPHDensityCorrectedIntegrator
+                              if self.correction == 'double' or self.shift > 0
                               else ISPHProjectionIntegrator)
         kw.setdefault('dt', self.get_timestep())
         kw.setdefault('tf', self.tf)
@@ -433,10 +448,25 @@ class ISPHProjectionScheme(Scheme):
         projection.append(Group(equations=[
             ProjectionPressureAcceleration(dest=f, sources=[f])]))
         stages.append(projection)
+        dens = []
         if self.correction == 'double':
             dens = self._density_groups()
             dens += self._ppe_groups([DensityDeficitRHS(dest=f, sources=None)])
             dens.append(Group(equations=[
                 DensityCorrectionDisplacement(dest=f, sources=[f])]))
+        if self.shift > 0:
+            dens.append(Group(equations=self.shift_equations()))
+        if dens:
             stages.append(dens)
         return MultiStageEquations(stages)
+
+    def shift_equations(self):
+        """The shift (fluid and wall sources) and the Taylor correction (fluid)."""
+        f = self.fluid
+        kernel = self.get_kernel()
+        wdx = kernel.kernel([self.dx, 0.0, 0.0], self.dx, self.h)
+        return [FickianShiftDisplacement(dest=f, sources=[f] + self.walls,
+                                         coefficient=self.shift, wdx=wdx,
+                                         accumulate=self.correction == 'double'),
+                ShiftTaylorCorrection(dest=f, sources=[f],
+                                      temperature=self.thermal is not None)]

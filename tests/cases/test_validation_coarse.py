@@ -39,20 +39,25 @@ def test_hydrostatic_tank_at_rest_and_where_the_theta_pressure_form_fails(tmp_pa
     assert theta['errors']['velocity'] > 1e-2
 
 
-def test_cavity_re100_within_5_percent_and_where_the_single_correction_fails(tmp_path):
-    """Re 100, 20 × 20, ISPH with the double density correction: centreline RMS error
-    against Ghia et al. 3-4 % of U at t = 10 (measured), density r.m.s. 4-6 %. With the
-    divergence-free projection alone the density drifts (r.m.s. 4 % at t = 0.6, 16 % at
-    1.2, 20 % at 1.9) and the run blows up at t = 2.6 (measured): the lecture's reason
-    for the second correction."""
+def test_cavity_re100_within_2_percent_and_where_the_lecture_scheme_falls_short(tmp_path):
+    """Re 100, 20 × 20, ISPH, double density correction, t = 10. Measured: with the
+    case's Fickian shifting (A = 2) the centreline RMS error against Ghia et al. is
+    1.27 % of U and the density r.m.s. stays below 1.3 %; without it (the lecture's
+    scheme) 4.1 %. With the divergence-free projection alone the density drifts (r.m.s.
+    4 % at t = 0.6, 16 % at 1.2, 20 % at 1.9) and the run blows up at t = 2.6: the
+    lecture's reason for the second correction (shifting does not replace it: the
+    single correction with shifting blows up at t = 1.9)."""
     import json
     import subprocess
     import sys
     res, hist = run_cli('cavity', ['--nx', '20'], tmp_path / 'double')
-    assert res['errors']['rms'] < 0.05, res['errors']
-    assert max(h['rho_rms'] for h in hist['history']) < 0.08
+    assert res['parameters']['shift'] == 2.0
+    assert res['errors']['rms'] < 0.02, res['errors']
+    assert max(h['rho_rms'] for h in hist['history']) < 0.02
+    lecture, _ = run_cli('cavity', ['--nx', '20', '--shift', '0'], tmp_path / 'lecture')
+    assert lecture['errors']['rms'] > 2 * res['errors']['rms'], lecture['errors']
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'cavity', '--nx', '20', '--correction',
-           'single', '--t-end', '10', '-d', str(tmp_path / 'single'), '-q']
+           'single', '--shift', '0', '--t-end', '10', '-d', str(tmp_path / 'single'), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
     with open(tmp_path / 'single' / 'history.json') as f:
@@ -61,14 +66,18 @@ def test_cavity_re100_within_5_percent_and_where_the_single_correction_fails(tmp
 
 
 def test_heated_cavity_ra1e5_at_40_across(tmp_path):
-    """Ra 1e5, Pr 0.71, Boussinesq, 40 × 40, t = 60: measured mean Nu 4.145 (de Vahl Davis
-    4.519: −8.3 %), v_max 62.5 α/L (68.59: −8.9 %), u_max 28.0 (34.73: −19 %); the hot and
-    cold walls' heat flows agree to 0.15 % (centro-symmetry). Coarse: the goals (1 %, 2 %)
-    are for the validation runs."""
+    """Ra 1e5, Pr 0.71, Boussinesq, 40 × 40, t = 60, the case's Fickian shifting (A = 2).
+    Measured: mean Nu 4.480 (de Vahl Davis 4.519: −0.76 %), v_max 66.05 α/L (68.59:
+    −3.7 %), u_max 36.10 (34.73: +3.9 %); the hot and cold walls' heat flows agree to
+    0.22 %; mean density − ρ0 = −1.2e-4. Without shifting (the lecture's scheme, in
+    docs/validation) the particles pair, the summation density sits +2.8 % above ρ0
+    and Nu is −8.3 %, u_max −19 %. Coarse: the goals (1 %, 2 %) are for nx 80."""
     res, _ = run_cli('heated_cavity', ['--nx', '40'], tmp_path)
     e = res['errors']
-    assert e['nu_avg'] < 0.12 and e['v_max'] < 0.12 and e['u_max'] < 0.25, e
+    assert res['parameters']['shift'] == 2.0
+    assert e['nu_avg'] < 0.02 and e['v_max'] < 0.06 and e['u_max'] < 0.06, e
     assert res['metrics']['nu_imbalance'] < 0.01
+    assert abs(res['metrics']['density_excess']) < 0.005, res['metrics']
 
 
 def test_rising_bubble_first_rise_velocity_peak_within_3_percent_at_nx_20(tmp_path):

@@ -7,6 +7,8 @@ from pysph.sph.equation import Equation, Group
 from mpsph.domain import NoSlipMirrorDomainManager
 from mpsph.equations.isph import DensityCorrectionDisplacement, DensityDeficitRHS
 from mpsph.schemes.isph import ISPHProjectionScheme
+from pysph.tools.sph_evaluator import SPHEvaluator
+
 from tests.helpers import evaluate, lattice
 
 
@@ -132,3 +134,102 @@ def test_density_correction_removes_a_smooth_density_error():
         pa.get_carray(c).get_npy_array()[real] += pa.get_carray(d).get_npy_array()[real]
     after = density_rms()
     assert before > 0.04 and after < 0.3 * before, (before, after)
+
+
+# -- Fickian particle shifting and its Taylor correction ----------------------
+
+def periodic_box(L):
+    return DomainManager(xmin=0, xmax=L, ymin=0, ymax=L, periodic_in_x=True,
+                         periodic_in_y=True)
+
+
+def shift_scheme(dx, thermal=False):
+    from mpsph.schemes import ThermalModel
+    th = ThermalModel(k=1.0) if thermal else None
+    return ISPHProjectionScheme(dx=dx, correction='single', shift=2.0, thermal=th)
+
+
+def apply_shift(s, pa, dm, dt):
+    """One shift of the scheme's evaluation 2 (density, δr, Taylor correction), then the move."""
+    from pysph.sph.equation import Group as G
+    groups = s._density_groups() + [G(equations=s.shift_equations())]
+    ev = SPHEvaluator([pa], groups, dim=2, kernel=s.get_kernel(), domain_manager=dm)
+    ev.evaluate(dt=dt)
+    pa.x[:] += pa.ax
+    pa.y[:] += pa.ay
+
+
+def test_shift_leaves_a_lattice_alone():
+    """On a periodic lattice ∇C = 0 by symmetry: no displacement (measured 1.6e-5 Δx,
+    in the two columns at each periodic edge, where the evaluator's periodic copies
+    end; elsewhere 1e-15 Δx). The paired lattice below moves 0.05Δx per shift."""
+    n, dx = 20, 1.0 / 20
+    s = shift_scheme(dx)
+    x, y = lattice(n, dx)
+    pa = s.make_fluid_array(x=x, y=y, u=np.ones_like(x))
+    apply_shift(s, pa, periodic_box(1.0), dt=0.25 * dx)
+    assert np.abs(np.r_[pa.ax, pa.ay]).max() < 1e-4 * dx
+
+
+def test_shift_separates_particle_pairs():
+    """Columns paired (every other one moved 0.25Δx towards its neighbour): the
+    summation density of the pairs is uniformly high (+2.2 %, the bias a mean-free
+    density correction cannot see); ten shifts at A = 2, |u| δt = 0.25 h take the
+    column-spacing error from 0.25Δx to 0.0008Δx (halved by each shift) and the
+    density bias from 2.2 % to the lattice's own 6.3e-5 (measured)."""
+    n, dx = 20, 1.0 / 20
+    s = shift_scheme(dx)
+    x, y = lattice(n, dx)
+    col = np.rint(x / dx - 0.5).astype(int)
+    x = x + 0.25 * dx * (col % 2 == 0)
+    u = np.ones_like(x)
+    pa = s.make_fluid_array(x=x, y=y, u=u)
+    dm = periodic_box(1.0)
+
+    def spacing_error():
+        xs = np.sort(np.unique(np.round(pa.x[np.abs(pa.y - pa.y[0]) < 0.3 * dx], 12)))
+        return np.abs(np.diff(xs) - dx).max() / dx
+
+    evaluate([pa], s._density_groups(), s.get_kernel(), domain=dm)
+    bias0 = pa.rho.mean() - 1.0
+    e0 = spacing_error()
+    for _ in range(10):
+        pa.u[:] = 1.0
+        apply_shift(s, pa, dm, dt=0.25 * dx)
+    evaluate([pa], s._density_groups(), s.get_kernel(), domain=dm)
+    bias = pa.rho.mean() - 1.0
+    e = spacing_error()
+    assert e0 == pytest.approx(0.25) and bias0 > 0.01, (e0, bias0)
+    assert e < 0.005 and abs(bias) < 2e-4, (e, bias)
+
+
+@pytest.mark.parametrize('jitter, bound', [(0.0, 0.01), (0.1, 0.2)])
+def test_taylor_correction_carries_a_linear_field(jitter, bound):
+    """u, v, T linear; each particle displaced by ±0.05Δx: the corrected values match
+    the field at the new positions to ``bound`` × the change (interior, ≥ 3h from the
+    edge; the difference-form gradient is exact on the lattice, measured 4e-4, and
+    first-order only in the jitter, 0.064 at 0.1Δx)."""
+    n, dx = 24, 1.0 / 24
+    s = shift_scheme(dx, thermal=True)
+    rng = np.random.default_rng(5)
+    x, y = lattice(n, dx, jitter, rng)
+
+    def field(x, y):
+        return 0.3 + 2 * x - y, x + 0.5 * y, 1 - 1.5 * x + 0.7 * y
+
+    u, v, T = field(x, y)
+    pa = s.make_fluid_array(x=x, y=y, u=u, v=v)
+    pa.T[:] = T
+    from pysph.sph.equation import Group as G
+    from mpsph.equations.isph import ShiftTaylorCorrection
+    dr = 0.05 * dx * rng.uniform(-1, 1, (2, x.size))
+    pa.ax[:], pa.ay[:] = dr
+    groups = s._density_groups() + [G(equations=[
+        ShiftTaylorCorrection(dest='fluid', sources=['fluid'], temperature=True)])]
+    evaluate([pa], groups, s.get_kernel())
+    inner = (np.minimum.reduce([x, 1 - x, y, 1 - y]) > 3 * dx)
+    exact = field(x + dr[0], y + dr[1])
+    for got, before, want in zip((pa.u, pa.v, pa.T), (u, v, T), exact):
+        err = np.abs(got - want)[inner].max()
+        change = np.abs(want - before)[inner].max()
+        assert err < bound * change, (err / change)
