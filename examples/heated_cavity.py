@@ -22,7 +22,7 @@ cavity-mean Nu = 1 + ∫u(T − T0)dA/α (de Vahl Davis' N̄u, the same at stead
 reads 0.970 / 0.982 at nx 20 / 40 for an exactly linear T); the fluid's mean
 summation density − ρ0 (``density_excess``: particle pairing shows here); the
 local Nu(y) of the final state on the
-hot wall (the flow binned in y), u_max on x = 0.5 and v_max on y = 0.5 in units
+hot wall (the particles' wall heat flows smoothed in y over σ = 2Δx), u_max on x = 0.5 and v_max on y = 0.5 in units
 of α/L (PySPH's first-order ``Interpolator``); errors against de Vahl Davis for
 Ra = 1e3, 1e5, 1e6 (Pr = 0.71). ``--nx`` is particles across L.
 """
@@ -160,12 +160,7 @@ class DifferentiallyHeatedCavity(MpsphCase):
         nu_std = float(np.std([h['nu_hot'] for h, keep in zip(hist, late) if keep]))
         nu_vol = float(np.mean([h.get('nu_volume', np.nan)
                                 for h, keep in zip(hist, late) if keep]))
-        nbin = max(10, p['nx'] // 2)
-        edges = np.linspace(0, 1, nbin + 1)
-        near = pa.x < 0.5
-        q_bins = np.histogram(pa.y[near], edges, weights=pa.qw[near])[0]
-        nu_local = q_bins / (k * np.diff(edges))
-        y_bins = 0.5 * (edges[1:] + edges[:-1])
+        y_bins, nu_local = self.local_nusselt(pa.y[pa.x < 0.5], pa.qw[pa.x < 0.5], k, p['nx'])
         from pysph.tools.interpolator import Interpolator
         s = np.linspace(0.0, 1.0, 201)
         half = np.full_like(s, 0.5)
@@ -195,6 +190,20 @@ class DifferentiallyHeatedCavity(MpsphCase):
         return metrics, reference, errors
 
     @staticmethod
+    def local_nusselt(y, q, k, nx, width=2.0):
+        """Nu(y) on the hot wall: the particles' wall heat flows q_a as a line density,
+        smoothed by a Gaussian of σ = ``width`` Δx (normalised by its part inside
+        0 ≤ y ≤ 1, so the ends are not halved). Bins of a few Δx would alternate
+        between two and three particle rows (±20 % at nx 80)."""
+        from math import erf
+        s = np.linspace(0.0, 1.0, 201)
+        sig = width / nx
+        w = np.exp(-0.5 * ((s[:, None] - y[None, :]) / sig) ** 2) / (sig * math.sqrt(2 * math.pi))
+        inside = np.array([0.5 * (erf((1 - t) / (sig * math.sqrt(2))) +
+                                  erf(t / (sig * math.sqrt(2)))) for t in s])
+        return s, (w @ q) / (k * inside)
+
+    @staticmethod
     def _late_change(hist):
         """Relative change of the hot-wall Nu over the last 10 % of the run (steadiness)."""
         t = np.array([h['t'] for h in hist])
@@ -211,7 +220,7 @@ class DifferentiallyHeatedCavity(MpsphCase):
         axes[0].set_aspect('equal')
         mode = 'Boussinesq' if p['boussinesq'] else f"Ga {p['ga']:g}"
         axes[0].set_title(f"Ra {p['ra']:g}, Pr {p['pr']:g}, {mode}, nx {p['nx']}")
-        axes[1].plot(nu_local, y_bins, 'r.-', label='SPH (wall heat flow)')
+        axes[1].plot(nu_local, y_bins, 'r-', label='SPH (wall heat flow, σ = 2Δx)')
         if ref is not None:
             axes[1].axvline(ref['nu_avg'], color='k', ls='--', label='mean, de Vahl Davis')
             axes[1].axvline(ref['nu_max'], color='gray', ls=':', label='max, de Vahl Davis')

@@ -35,6 +35,10 @@ def bhaga(eo, mo):
 # case's defaults
 UNDAMPED_C10 = ['--mach-factor', '10', '--bulk-viscosity', '0']
 
+# the lecture's ISPH (no particle shifting), measured before shifting became the
+# cavities' default
+NO_SHIFT = ['--shift', '0']
+
 # case: (list of (label, extra args)), resolutions, keys to tabulate (errors, or
 # metrics where a case has no reference: self-convergence across the resolutions)
 PLAN = {
@@ -53,10 +57,14 @@ PLAN = {
                             '--background-pressure', '10'])],
                          [10, 20], ['velocity', 'pressure_noise', 'mixing']),
     'cavity': ([('Re 100, ISPH double', []),
+                ('Re 100, ISPH double, no shifting', NO_SHIFT),
                 ('Re 100, ISPH single', ['--correction', 'single']),
+                ('Re 100, ISPH single, no shifting', ['--correction', 'single'] + NO_SHIFT),
                 ('Re 100, WCSPH', ['--scheme', 'wcsph']),
                 ('Re 100, ISPH double, ghost walls', ['--walls', 'ghost']),
+                ('Re 100, ISPH double, ghost walls, no shifting', ['--walls', 'ghost'] + NO_SHIFT),
                 ('Re 1000, ISPH double', ['--re', '1000', '--t-end', '30']),
+                ('Re 1000, ISPH double, no shifting', ['--re', '1000', '--t-end', '30'] + NO_SHIFT),
                 ('Re 100, WCSPH, bulk viscosity 0.1',
                  ['--scheme', 'wcsph', '--bulk-viscosity', '0.1']),
                 ('Re 1000, WCSPH', ['--scheme', 'wcsph', '--re', '1000', '--t-end', '30']),
@@ -65,9 +73,13 @@ PLAN = {
                   '0.1'])],
                [25, 50, 100], ['rms', 'u_rms', 'v_rms']),
     'heated_cavity': ([('Ra 1e5, Boussinesq', []),
+                       ('Ra 1e5, Boussinesq, no shifting', NO_SHIFT),
                        ('Ra 1e5, Ga 0.2', ['--ga', '0.2']),
+                       ('Ra 1e5, Ga 0.2, no shifting', ['--ga', '0.2'] + NO_SHIFT),
                        ('Ra 1e3, Boussinesq', ['--ra', '1e3']),
-                       ('Ra 1e6, Boussinesq', ['--ra', '1e6'])],
+                       ('Ra 1e3, Boussinesq, no shifting', ['--ra', '1e3'] + NO_SHIFT),
+                       ('Ra 1e6, Boussinesq', ['--ra', '1e6']),
+                       ('Ra 1e6, Boussinesq, no shifting', ['--ra', '1e6'] + NO_SHIFT)],
                       [20, 40, 80], ['nu_avg', 'u_max', 'v_max', 'nu_max']),
     'rising_bubble': ([('Hysing 1', []),
                        ('Hysing 1, c0 = 10 √(gH)', ['--mach-factor', '10']),
@@ -110,12 +122,17 @@ QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille':
 # run_dir(...) of --work, then `mpsph validate --cases ... --reprocess` reports them)
 SKIP = {('static_drop', 'ratio 1000', 40),
         ('cavity', 'Re 100, ISPH single', 100), ('cavity', 'Re 100, WCSPH', 100),
+        ('cavity', 'Re 100, ISPH single, no shifting', 100),
         ('cavity', 'Re 100, ISPH double, ghost walls', 100),
+        ('cavity', 'Re 100, ISPH double, ghost walls, no shifting', 100),
         ('cavity', 'Re 1000, ISPH double', 100),
+        ('cavity', 'Re 1000, ISPH double, no shifting', 100),
         ('cavity', 'Re 100, WCSPH, bulk viscosity 0.1', 100), ('cavity', 'Re 1000, WCSPH', 100),
         ('cavity', 'Re 1000, WCSPH, bulk viscosity 0.1', 100),
         ('heated_cavity', 'Ra 1e5, Ga 0.2', 80), ('heated_cavity', 'Ra 1e3, Boussinesq', 80),
-        ('heated_cavity', 'Ra 1e6, Boussinesq', 80),
+        ('heated_cavity', 'Ra 1e5, Ga 0.2, no shifting', 80),
+        ('heated_cavity', 'Ra 1e3, Boussinesq, no shifting', 80),
+        ('heated_cavity', 'Ra 1e6, Boussinesq, no shifting', 80),
         ('rising_bubble', 'Hysing 1, c0 = 10 √(gH)', 80),
         ('rising_bubble', 'Hysing 1, c0 = 10 √(gH), no bulk viscosity', 80),
         ('rising_bubble', 'Hysing 1, continuity, c0 = 10 √(gH), no bulk viscosity', 80),
