@@ -190,21 +190,9 @@ def study_noise(a):
     return rows
 
 
-def nearest_distances(arrays):
-    """Distance of every real particle to its nearest neighbour (brute force, chunked)."""
-    from mpsph.postprocess import real_particles
-    pts = np.concatenate([np.c_[r.x, r.y] for r in
-                          (real_particles(pa, ('x', 'y')) for pa in arrays)])
-    out = np.empty(len(pts))
-    for i in range(0, len(pts), 512):
-        d2 = ((pts[i:i + 512, None, :] - pts[None, :, :]) ** 2).sum(-1)
-        d2[np.arange(d2.shape[0]), np.arange(i, i + d2.shape[0])] = np.inf
-        out[i:i + 512] = np.sqrt(d2.min(axis=1))
-    return out
-
-
 def study_clustering(a):
     from pysph.solver.utils import get_files, load
+    from mpsph.postprocess import nearest_distances
     from mpsph.cli import run_in_subprocess
     kernels = {'cubic spline, h = 1.5Δx': ['--kernel', 'CubicSpline', '--hdx', '1.5'],
                'cubic spline, h = 2Δx': ['--kernel', 'CubicSpline', '--hdx', '2.0'],

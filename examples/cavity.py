@@ -14,7 +14,9 @@ Metrics: u(x = L/2, y) and v(x, y = L/2) from the final particles (PySPH's
 (``pysph.examples.ghia_cavity_data``, tables I and II; the wall points are
 boundary values and left out): RMS error / U of each centreline and of both;
 the Eulerian mean and r.m.s. of the density on a grid over the second half of
-the run (the lecture's density maps, Szewc 2013); PCG iterations per step.
+the run (the lecture's density maps, Szewc 2013); PCG iterations per step; the
+final state's pairing (``nearest_min``, ``paired_fraction``: neighbours closer than
+Δx/2).
 ``--nx`` is particles across L. Defaults: Re = 100, t_end = 10 L/U (Re = 1000:
 pass ``--t-end 30``).
 """
@@ -23,6 +25,7 @@ import os
 
 import numpy as np
 from mpsph.case import MpsphCase, subplots
+from mpsph.postprocess import pairing_metrics
 from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_scheme
 from mpsph.validate import ParameterError, check_choice, check_positive, check_range
 
@@ -217,7 +220,8 @@ class LidDrivenCavity(MpsphCase):
         ui = ip.interpolate('u')[:yy.size]
         vi = ip.interpolate('v')[yy.size:]
         metrics = {'u_min_centre': float(ui.min() / U), 'v_max_centre': float(vi.max() / U),
-                   'v_min_centre': float(vi.min() / U)}
+                   'v_min_centre': float(vi.min() / U),
+                   **pairing_metrics([pa], L / p['nx'])}
         hist = run['history']
         iters = [h['ppe_iterations'] for h in hist if 'ppe_iterations' in h]
         if iters:

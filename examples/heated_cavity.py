@@ -20,7 +20,8 @@ averaged over the last quarter of the run (and its standard deviation); the
 cavity-mean Nu = 1 + ∫u(T − T0)dA/α (de Vahl Davis' N̄u, the same at steady state;
 ``nu_volume``: a check on the wall flow, which on the pure-conduction cavity (Ra 10)
 reads 0.970 / 0.982 at nx 20 / 40 for an exactly linear T); the fluid's mean
-summation density − ρ0 (``density_excess``: particle pairing shows here); the
+summation density − ρ0 (``density_excess``: particle pairing shows here) and the
+pairing itself (``nearest_min``, ``paired_fraction``: neighbours closer than Δx/2); the
 local Nu(y) of the final state on the
 hot wall (the particles' wall heat flows smoothed in y over σ = 2Δx), u_max on x = 0.5 and v_max on y = 0.5 in units
 of α/L (PySPH's first-order ``Interpolator``); errors against de Vahl Davis for
@@ -30,6 +31,7 @@ import math
 
 import numpy as np
 from mpsph.case import MpsphCase, subplots
+from mpsph.postprocess import pairing_metrics
 from mpsph.reference import DE_VAHL_DAVIS
 from mpsph.schemes import ISPHProjectionScheme, ThermalModel
 from mpsph.validate import check_positive, check_range
@@ -171,6 +173,7 @@ class DifferentiallyHeatedCavity(MpsphCase):
         metrics = {'nu_hot': nu_hot, 'nu_cold': nu_cold, 'nu_hot_std': nu_std,
                    'nu_volume': nu_vol,
                    'density_excess': density_excess,
+                   **pairing_metrics([pa], 1.0 / p['nx']),
                    'nu_imbalance': abs(nu_hot - nu_cold) / max(abs(nu_hot), 1e-30),
                    'nu_max': float(nu_local.max()),
                    'u_max': float(u[iu]), 'u_max_y': float(s[iu]),

@@ -1,4 +1,5 @@
 """Post-processing: grid fields, interface contours and lengths, (per-rank) output."""
 from .fields import (contour_length, contour_lines, grid_field,  # noqa: F401
-                     polygon_area_centroid, real_particles)
+                     nearest_distances, pairing_metrics, polygon_area_centroid,
+                     real_particles)
 from .output import load_last, load_step, output_steps  # noqa: F401

@@ -70,6 +70,26 @@ def real_particles(pa, props):
                                                 for p in props})
 
 
+def nearest_distances(arrays):
+    """Distance of every real particle of ``arrays`` to its nearest neighbour among
+    them (brute force in chunks of 512: fine to ~10⁵ particles)."""
+    pts = np.concatenate([np.c_[r.x, r.y] for r in
+                          (real_particles(pa, ('x', 'y')) for pa in arrays)])
+    out = np.empty(len(pts))
+    for i in range(0, len(pts), 512):
+        d2 = ((pts[i:i + 512, None, :] - pts[None, :, :]) ** 2).sum(-1)
+        d2[np.arange(d2.shape[0]), np.arange(i, i + d2.shape[0])] = np.inf
+        out[i:i + 512] = np.sqrt(d2.min(axis=1))
+    return out
+
+
+def pairing_metrics(arrays, dx):
+    """Particle pairing of a final state: the smallest nearest-neighbour distance and the
+    fraction of particles with a neighbour closer than Δx/2 (both in units of Δx)."""
+    d = nearest_distances(arrays) / dx
+    return {'nearest_min': float(d.min()), 'paired_fraction': float(np.mean(d < 0.5))}
+
+
 def contour_lines(X, Y, F, level=0.5):
     """Lines of the ``level`` iso-contour of the grid field F: a list of (N, 2) arrays."""
     import contourpy

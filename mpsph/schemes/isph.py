@@ -15,8 +15,12 @@ One step (``ISPHProjectionIntegrator``):
    mean, the Θ form of the WCSPH scheme) and body forces → u* = uⁿ + δt a*;
 1. at xⁿ: the projection ∇·(∇p/ρ) = ∇·u*/δt (PCG, :mod:`mpsph.equations.isph`),
    uⁿ⁺¹ = u* − δt ∇p/ρ, xⁿ⁺¹ = xⁿ + δt (uⁿ + uⁿ⁺¹)/2;
-2. ``correction='double'`` only, at xⁿ⁺¹: ρ̃ by summation, the density PPE
-   (1/ρ0)∇·((ρⁿ/ρ0)∇p*) = 1 − ρ̃/ρ0, xⁿ⁺¹ += δr (positions only).
+2. at xⁿ⁺¹, ``correction='double'``: ρ̃ by summation, the density PPE
+   (1/ρ0)∇·((ρⁿ/ρ0)∇p*) = 1 − ρ̃/ρ0, xⁿ⁺¹ += δr (positions only); with
+   ``shift > 0`` (either correction) the Fickian shift is added to δr and u (and
+   T) are Taylor-corrected to the displaced position (Lind et al., J. Comput.
+   Phys. 231 (2012) 1499; not in the lecture: mpsph's stabiliser, which the
+   cavity cases switch on).
 
 ``correction='single'`` is the divergence-free projection alone (density
 drifts: the lecture's density r.m.s. comparison). Walls: ``'dummy'`` (wall
