@@ -1,4 +1,4 @@
-"""Density in the lid-driven cavity: WCSPH, ISPH single and ISPH double correction.
+"""Density in the lid-driven cavity: WCSPH, ISPH single and double correction, and shifting.
 
 The lecture's comparison (Szewc 2013; Szewc, Pozorski & Minier, IJNME 2012): the
 Eulerian mean density and its r.m.s. (cells of the case's statistics grid, second
@@ -16,9 +16,12 @@ import sys
 
 import numpy as np
 
+# the lecture's three schemes (ISPH without particle shifting), and the cavity's
+# default ISPH (double correction + shifting)
 VARIANTS = [('WCSPH', ['--scheme', 'wcsph']),
-            ('ISPH single', ['--correction', 'single']),
-            ('ISPH double', ['--correction', 'double'])]
+            ('ISPH single', ['--correction', 'single', '--shift', '0']),
+            ('ISPH double', ['--correction', 'double', '--shift', '0']),
+            ('ISPH double + shifting', ['--correction', 'double'])]
 
 
 def run(args, out):
@@ -55,7 +58,7 @@ def main(argv=None):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     summary = {}
-    fig, axes = plt.subplots(2, 3, figsize=(12, 7.5))
+    fig, axes = plt.subplots(2, len(VARIANTS), figsize=(4 * len(VARIANTS), 7.5))
     for col, (name, opts) in enumerate(VARIANTS):
         out = os.path.join(a.work, name.replace(' ', '_') + '_maps')
         res, hist, failed = run(['--nx', str(a.nx), '--t-end', str(a.t_end)] + opts, out)
