@@ -113,11 +113,7 @@ def test_stability_map_runs_and_finds_the_mass_summation_failure(tmp_path):
 
 
 def test_nearest_distances_on_a_lattice():
-    sys.path.insert(0, os.path.join(ROOT, 'benchmarks'))
-    try:
-        from stability import nearest_distances
-    finally:
-        sys.path.pop(0)
+    from mpsph.postprocess import nearest_distances
     from tests.helpers import lattice
     from pysph.base.utils import get_particle_array
     x, y = lattice(30, 0.1)
@@ -129,8 +125,9 @@ def test_nearest_distances_on_a_lattice():
 
 
 def test_cavity_density_script_writes_maps(tmp_path):
-    """The three incompressibility treatments at a tiny size (the single correction's
-    failure needs a longer run: that is the script's default, not this test)."""
+    """The lecture's three incompressibility treatments and the shifted ISPH at a tiny
+    size (the single correction's failure needs a longer run: that is the script's
+    default, not this test)."""
     script = os.path.join(ROOT, 'benchmarks', 'cavity_density.py')
     proc = subprocess.run([sys.executable, script, '--nx', '10', '--t-end', '0.2',
                            '--t-long', '0.3', '--work', str(tmp_path / 'w'),
@@ -139,7 +136,7 @@ def test_cavity_density_script_writes_maps(tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     with open(tmp_path / 'o' / 'density.json') as f:
         summary = json.load(f)
-    assert set(summary) == {'WCSPH', 'ISPH single', 'ISPH double'}
+    assert set(summary) == {'WCSPH', 'ISPH single', 'ISPH double', 'ISPH double + shifting'}
     for s in summary.values():
         assert s['rms_mean'] >= 0 and s['rho_rms_end'] >= 0
     assert (tmp_path / 'o' / 'density_maps.png').exists()
