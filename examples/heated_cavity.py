@@ -5,7 +5,9 @@ bottom, no slip, gravity −y; ISPH (``--correction``) with the lecture's
 harmonic-mean conduction, dummy walls and Fickian particle shifting (Lind et al.
 2012, ``--shift 2`` by default; ``--shift 0`` is the lecture's scheme, whose
 particles pair: its summation density then sits 2.8 % above ρ0 and Nu 8 % low
-at nx 40). Units: L = ΔT = ρ0 = c_p = 1 and
+at nx 40). ``--scheme wcsph``: the Θ WCSPH scheme with the same conduction, wall
+temperature and Boussinesq buoyancy (c0 = 10 u_ref; T by its predictor-corrector
+step; Boussinesq only). Units: L = ΔT = ρ0 = c_p = 1 and
 gβΔT = 1 (free-fall velocity 1), so ν = (Pr/Ra)^½ and α = (Ra Pr)^-½.
 
 ``--ga 0`` (default): Boussinesq, du/dt = −∇δp/ρ0 + νΔu − βgδT. ``--ga G > 0``:
@@ -33,8 +35,14 @@ import numpy as np
 from mpsph.case import MpsphCase, subplots
 from mpsph.postprocess import pairing_metrics
 from mpsph.reference import DE_VAHL_DAVIS
-from mpsph.schemes import ISPHProjectionScheme, ThermalModel
-from mpsph.validate import check_positive, check_range
+from mpsph.schemes import (ISPHProjectionScheme, Phase, ThermalModel, ThetaWCSPHScheme,
+                           choose_scheme)
+from mpsph.validate import ParameterError, check_positive, check_range
+
+# ISPH: Fickian shifting A = 2 (Lind et al. 2012) unless --shift says otherwise
+# (--shift 0 is the lecture's scheme); WCSPH: c0 = 10 u_ref
+ISPH_SHIFT = 2.0
+C0_FACTOR = 10.0
 
 T_HOT, T_COLD = 1.0, 0.0
 
@@ -47,8 +55,6 @@ class DifferentiallyHeatedCavity(MpsphCase):
     nx_help = 'particles across the cavity side'
     nx_range = (10, 1000)
     history_every = 50
-    # Fickian shifting A = 2 (Lind et al. 2012); --shift 0 is the lecture's scheme
-    scheme_defaults = {'shift': 2.0}
 
     def add_case_options(self, group):
         group.add_argument('--ra', type=float, default=1e5,
@@ -70,7 +76,13 @@ class DifferentiallyHeatedCavity(MpsphCase):
         self.ga = check_range('ga', o.ga, lo=0.0, hi=0.5)
         self.t_end = check_positive('t_end', o.t_end)
         self.u_ref = check_positive('u_ref', o.u_ref)
-        self.refuse_mpi_for_isph()
+        self.method = self.options.scheme
+        if self.method == 'isph':
+            self.refuse_mpi_for_isph()
+        elif self.ga > 0:
+            raise ParameterError(
+                "mpsph: --ga > 0 (beyond Boussinesq) needs --scheme isph: the WCSPH "
+                "scheme's thermal model is Boussinesq")
         self.dx = 1.0 / self.nx
         self.nu = math.sqrt(self.pr / self.ra)
         self.alpha = 1.0 / math.sqrt(self.ra * self.pr)
@@ -79,14 +91,23 @@ class DifferentiallyHeatedCavity(MpsphCase):
         self.g = 1.0 / self.beta
 
     def case_parameters(self):
-        s = self.scheme
-        return dict(nx=self.nx, ra=self.ra, pr=self.pr, ga=self.ga,
-                    boussinesq=self.ga == 0, t_end=self.t_end, nu=self.nu,
-                    alpha=self.alpha, correction=s.correction, kernel=s.kernel,
-                    hdx=s.hdx, dt=s.get_timestep(), tolerance=s.tolerance, shift=s.shift)
+        s = self.scheme.scheme
+        p = dict(nx=self.nx, ra=self.ra, pr=self.pr, ga=self.ga,
+                 boussinesq=self.ga == 0, t_end=self.t_end, nu=self.nu,
+                 alpha=self.alpha, scheme=self.method, kernel=s.kernel,
+                 hdx=s.hdx, dt=s.get_timestep())
+        if self.method == 'isph':
+            p.update(correction=s.correction, tolerance=s.tolerance, shift=s.shift)
+        else:
+            p.update(c0=s.phases[0].c0)
+        return p
 
     def create_scheme(self):
-        return ISPHProjectionScheme(fluid='fluid', walls=['hot', 'cold', 'wall'], dim=2)
+        walls = ['hot', 'cold', 'wall']
+        isph = ISPHProjectionScheme(fluid='fluid', walls=walls, dim=2)
+        wcsph = ThetaWCSPHScheme([Phase('fluid', 1.0, 0.0, 1.0)], walls=walls, dim=2,
+                                 free_surface=False)
+        return choose_scheme('isph', isph=isph, wcsph=wcsph)
 
     def configure_scheme(self):
         kw = {}
@@ -95,9 +116,19 @@ class DifferentiallyHeatedCavity(MpsphCase):
         thermal = ThermalModel(k=self.alpha, cp=1.0, beta=self.beta,
                                T0=0.5 * (T_HOT + T_COLD), boussinesq=self.ga == 0,
                                heated_walls=['hot', 'cold'])
-        self.scheme.configure(dx=self.dx, mu=self.nu, u_ref=self.u_ref, hdx=1.0,
-                              gravity=(0.0, -self.g, 0.0), thermal=thermal,
-                              tf=self.t_end, pfreq=10 ** 9, **kw)
+        if self.method == 'wcsph':
+            if self.options.hdx is None:
+                kw['hdx'] = 1.0
+            self.scheme.configure(
+                phases=[Phase('fluid', 1.0, self.nu, C0_FACTOR * self.u_ref)], dx=self.dx,
+                gravity=(0.0, -self.g, 0.0), thermal=thermal, tf=self.t_end,
+                pfreq=10 ** 9, **kw)
+        else:
+            if getattr(self.options, 'shift', None) is None:
+                kw['shift'] = ISPH_SHIFT
+            self.scheme.configure(dx=self.dx, mu=self.nu, u_ref=self.u_ref, hdx=1.0,
+                                  gravity=(0.0, -self.g, 0.0), thermal=thermal,
+                                  tf=self.t_end, pfreq=10 ** 9, **kw)
         self.scheme.configure_solver(output_at_times=[self.t_end])
 
     def create_particles(self):
@@ -111,9 +142,14 @@ class DifferentiallyHeatedCavity(MpsphCase):
         hot, cold = x < 0, x > 1
         other = ~(inside | hot | cold)
         s, k = self.scheme, self.alpha
+        if self.method == 'wcsph':
+            fluid = s.make_phase_array('fluid', x=x[inside], y=y[inside], T=0.5, kth=k,
+                                       cp=1.0)
+        else:
+            fluid = s.make_fluid_array(x=x[inside], y=y[inside])
         # heated walls: prescribed T_w, inward normal and depth behind the surface
         # (the linear extrapolation of WallTemperatureDirichlet)
-        return [s.make_fluid_array(x=x[inside], y=y[inside]),
+        return [fluid,
                 s.make_wall_array('hot', x=x[hot], y=y[hot], T=T_HOT, Tw=T_HOT, kth=k,
                                   wnx=1.0, wdist=-x[hot]),
                 s.make_wall_array('cold', x=x[cold], y=y[cold], T=T_COLD, Tw=T_COLD, kth=k,
@@ -139,9 +175,11 @@ class DifferentiallyHeatedCavity(MpsphCase):
         if pa.gpu is not None:
             pa.gpu.pull('qw', 'x', 'tag', 'u', 'T', 'm', 'rho')
         nu_hot, nu_cold = self._nusselt(pa)
-        return {'nu_hot': nu_hot, 'nu_cold': nu_cold, 'nu_volume': self._nusselt_volume(pa),
-                'ppe_iterations': float(pa.ppe[0]), 'ppe_residual': float(pa.ppe[1]),
-                'density_iterations': float(pa.ppe[2])}
+        rec = {'nu_hot': nu_hot, 'nu_cold': nu_cold, 'nu_volume': self._nusselt_volume(pa)}
+        if 'ppe' in pa.constants:
+            rec.update(ppe_iterations=float(pa.ppe[0]), ppe_residual=float(pa.ppe[1]),
+                       density_iterations=float(pa.ppe[2]))
+        return rec
 
     # -- post-processing -----------------------------------------------------
     def evaluate(self, run, last):
@@ -178,8 +216,10 @@ class DifferentiallyHeatedCavity(MpsphCase):
                    'nu_max': float(nu_local.max()),
                    'u_max': float(u[iu]), 'u_max_y': float(s[iu]),
                    'v_max': float(v.max()),
-                   'nu_hot_change_last_10pct': self._late_change(hist),
-                   'ppe_iterations_mean': float(np.mean([h['ppe_iterations'] for h in hist]))}
+                   'nu_hot_change_last_10pct': self._late_change(hist)}
+        if 'ppe_iterations' in hist[0]:
+            metrics['ppe_iterations_mean'] = float(np.mean([h['ppe_iterations']
+                                                            for h in hist]))
         ref = DE_VAHL_DAVIS.get(p['ra']) if abs(p['pr'] - 0.71) < 1e-9 else None
         errors, reference = {}, {}
         if ref is not None:

@@ -74,6 +74,7 @@ PLAN = {
                [25, 50, 100], ['rms', 'u_rms', 'v_rms']),
     'heated_cavity': ([('Ra 1e5, Boussinesq', []),
                        ('Ra 1e5, Boussinesq, no shifting', NO_SHIFT),
+                       ('Ra 1e5, Boussinesq, WCSPH', ['--scheme', 'wcsph']),
                        ('Ra 1e5, Ga 0.2', ['--ga', '0.2']),
                        ('Ra 1e5, Ga 0.2, no shifting', ['--ga', '0.2'] + NO_SHIFT),
                        ('Ra 1e3, Boussinesq', ['--ra', '1e3']),

@@ -87,6 +87,7 @@ def test_duplicate_names_and_no_phases():
     ('heated_cavity', ['--ga', '0.9'], "'ga'"),
     ('heated_cavity', ['--pr', '0'], "'pr'"),
     ('heated_cavity', ['--ga', '0.1', '--correction', 'single'], 'non-Boussinesq'),
+    ('heated_cavity', ['--ga', '0.1', '--scheme', 'wcsph'], 'needs --scheme isph'),
     ('rising_bubble', ['--density-ratio', '0.5'], "'density_ratio'"),
     ('rising_bubble', ['--radius', '0.6'], 'radius must be below'),
     ('rising_bubble', ['--centre-y', '1.9'], "'centre_y'"),

@@ -95,6 +95,19 @@ class ThermalModel:
     def __repr__(self):
         return (f"ThermalModel(k={self.k}, cp={self.cp}, beta={self.beta}, T0={self.T0}, "
                 f"boussinesq={self.boussinesq}, heated_walls={self.heated_walls})")
+
+    def force_equations(self, fluid, gravity):
+        """Conduction, the heated walls' heat flow and the buoyancy of ``fluid`` (which
+        replaces gravity), for a scheme's force pass (ISPH's and WCSPH's)."""
+        gx, gy, gz = gravity
+        hot = self.heated_walls
+        eqs = [HeatConductionHarmonicMean(dest=fluid, sources=[fluid] + hot)]
+        if hot:
+            eqs.append(WallHeatFlux(dest=fluid, sources=hot))
+        if gx or gy or gz:
+            eqs.append(ThermalBuoyancy(dest=fluid, sources=None, beta=self.beta, T0=self.T0,
+                                       gx=gx, gy=gy, gz=gz, boussinesq=self.boussinesq))
+        return eqs
 OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta', 'pid',
                 'gid', 'tag', 'T']
 
@@ -427,15 +440,8 @@ class ISPHProjectionScheme(Scheme):
             eqs.append(ViscousForceHarmonicMean(dest=f, sources=[f]))
             if walls:
                 eqs.append(ViscousForceWallNoSlip(dest=f, sources=walls))
-        th = self.thermal
-        if th is not None:
-            hot = th.heated_walls
-            eqs.append(HeatConductionHarmonicMean(dest=f, sources=[f] + hot))
-            if hot:
-                eqs.append(WallHeatFlux(dest=f, sources=hot))
-            if gx or gy or gz:
-                eqs.append(ThermalBuoyancy(dest=f, sources=None, beta=th.beta, T0=th.T0,
-                                           gx=gx, gy=gy, gz=gz, boussinesq=th.boussinesq))
+        if self.thermal is not None:
+            eqs += self.thermal.force_equations(f, self.gravity)
         elif gx or gy or gz:
             eqs.append(BodyAcceleration(dest=f, sources=None, gx=gx, gy=gy, gz=gz))
         groups.append(Group(equations=eqs))

@@ -96,6 +96,49 @@ class PECStepVelocity(IntegratorStep):
         d_z[d_idx] = d_z0[d_idx] + dtb2 * (d_w0[d_idx] + d_w[d_idx])
 
 
+class PECStepVelocityTemperature(IntegratorStep):
+    r"""**:class:`PECStepVelocity` with the temperature** (the WCSPH heated cavity)
+
+    .. math:: T^{n+1/2} = T^n + \tfrac{\Delta t}{2}\dot T^{n-1/2},\qquad
+              T^{n+1} = T^n + \Delta t\,\dot T^{n+1/2}.
+
+    The velocity and position updates are :class:`PECStepVelocity`'s, written out
+    (PySPH translates each step method on its own: it cannot call the parent's).
+    """
+
+    def initialize(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0,
+                   d_w0, d_u, d_v, d_w, d_T, d_Tn):
+        d_x0[d_idx] = d_x[d_idx]
+        d_y0[d_idx] = d_y[d_idx]
+        d_z0[d_idx] = d_z[d_idx]
+        d_u0[d_idx] = d_u[d_idx]
+        d_v0[d_idx] = d_v[d_idx]
+        d_w0[d_idx] = d_w[d_idx]
+        d_Tn[d_idx] = d_T[d_idx]
+
+    def stage1(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0, d_w0,
+               d_u, d_v, d_w, d_au, d_av, d_aw, d_T, d_Tn, d_aT, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] = d_u0[d_idx] + dtb2 * d_au[d_idx]
+        d_v[d_idx] = d_v0[d_idx] + dtb2 * d_av[d_idx]
+        d_w[d_idx] = d_w0[d_idx] + dtb2 * d_aw[d_idx]
+        d_x[d_idx] = d_x0[d_idx] + dtb2 * d_u[d_idx]
+        d_y[d_idx] = d_y0[d_idx] + dtb2 * d_v[d_idx]
+        d_z[d_idx] = d_z0[d_idx] + dtb2 * d_w[d_idx]
+        d_T[d_idx] = d_Tn[d_idx] + dtb2 * d_aT[d_idx]
+
+    def stage2(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0, d_w0,
+               d_u, d_v, d_w, d_au, d_av, d_aw, d_T, d_Tn, d_aT, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] = d_u0[d_idx] + dt * d_au[d_idx]
+        d_v[d_idx] = d_v0[d_idx] + dt * d_av[d_idx]
+        d_w[d_idx] = d_w0[d_idx] + dt * d_aw[d_idx]
+        d_x[d_idx] = d_x0[d_idx] + dtb2 * (d_u0[d_idx] + d_u[d_idx])
+        d_y[d_idx] = d_y0[d_idx] + dtb2 * (d_v0[d_idx] + d_v[d_idx])
+        d_z[d_idx] = d_z0[d_idx] + dtb2 * (d_w0[d_idx] + d_w[d_idx])
+        d_T[d_idx] = d_Tn[d_idx] + dt * d_aT[d_idx]
+
+
 class ISPHProjectionStep(IntegratorStep):
     r"""**ISPH step: predictor, projection, density correction**
 

@@ -39,6 +39,7 @@ from mpsph.equations.density import (
     ContinuityNumberDensity, DensityDiffusionMolteni, MassDensitySummation,
     NumberDensitySummation, ShepardNumberDensity)
 from mpsph.equations.eos import BulkViscousPressure, TaitEOSPhase
+from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
     ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
     SurfaceForceCSF, UnitNormalThreshold)
@@ -63,6 +64,9 @@ INTERFACE_PROPS = ['nx', 'ny', 'nz', 'nmag', 'nflag', 'nhx', 'nhy', 'nhz',
 VISCOUS_TRANSPOSE_PROPS = ['gxx', 'gxy', 'gxz', 'gyx', 'gyy', 'gyz', 'gzx', 'gzy', 'gzz',
                            'gmx', 'gmy', 'gmz', 'gden']
 WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
+# with a thermal model (the heated cavity)
+THERMAL_FLUID_PROPS = ['T', 'aT', 'Tn', 'kth', 'cp', 'qw']
+THERMAL_WALL_PROPS = ['T', 'Tw', 'kth', 'wnx', 'wny', 'wnz', 'wdist']
 WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
 # ... and, with wall_color, a colour and a normal of their own
@@ -194,6 +198,12 @@ class ThetaWCSPHScheme(Scheme):
         (:class:`mpsph.equations.eos.BulkViscousPressure`; default 0, off): damps
         the weakly compressible fluid's acoustic modes at the rate ν_b k²/2 and
         leaves a divergence-free flow alone. Its time-step limit is 0.125 h²/ν_b.
+    thermal : mpsph.schemes.isph.ThermalModel or None
+        Single phase, Boussinesq only: heat conduction (harmonic mean), the
+        Dirichlet wall temperature of its ``heated_walls`` and the buoyancy
+        −β(T − T0)g, which replaces gravity (the hydrostatic ρ0g is in the
+        pressure); T is integrated by the predictor-corrector step. Its
+        time-step limit is 0.125 h²ρ0c_p/k.
     free_surface : bool
         Single phase only: Shepard-corrected Θ for a free surface (default:
         on for one phase).
@@ -212,7 +222,8 @@ class ThetaWCSPHScheme(Scheme):
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
                  wetting_width=None, wall_color=True, curvature_smoothing=False,
-                 viscous_transpose=False, bulk_viscosity=0.0, tf=1.0, pfreq=None):
+                 viscous_transpose=False, bulk_viscosity=0.0, thermal=None, tf=1.0,
+                 pfreq=None):
         self.phases = list(phases)
         self.walls = list(walls)
         self.slip_walls = list(slip_walls)
@@ -236,6 +247,7 @@ class ThetaWCSPHScheme(Scheme):
         self.curvature_smoothing = curvature_smoothing
         self.viscous_transpose = viscous_transpose
         self.bulk_viscosity = bulk_viscosity
+        self.thermal = thermal
         self.tf = tf
         self.pfreq = pfreq
         super().__init__(fluids=[p.name for p in self.phases],
@@ -266,6 +278,18 @@ class ThetaWCSPHScheme(Scheme):
         check_non_negative('p_b', self.p_b)
         check_non_negative('bulk_viscosity', self.bulk_viscosity)
         check_positive('tf', self.tf)
+        if self.thermal is not None:
+            from mpsph.schemes.isph import ThermalModel
+            if not isinstance(self.thermal, ThermalModel):
+                raise ParameterError("mpsph: 'thermal' must be a ThermalModel or None")
+            if len(self.phases) != 1 or not self.thermal.boussinesq:
+                raise ParameterError(
+                    "mpsph: the WCSPH scheme's thermal model is single-phase Boussinesq "
+                    "(beyond Boussinesq: the ISPH scheme)")
+            unknown = set(self.thermal.heated_walls) - set(self.walls)
+            if unknown:
+                raise ParameterError(
+                    f"mpsph: heated walls {sorted(unknown)} are not among walls {self.walls}")
         if self.dx is not None:
             check_positive('dx', self.dx)
         if len(self.gravity) != 3:
@@ -356,6 +380,9 @@ class ThetaWCSPHScheme(Scheme):
             lim['viscous'] = 0.125 * h * h / nu
         if self.bulk_viscosity > 0:
             lim['bulk_viscous'] = 0.125 * h * h / self.bulk_viscosity
+        th = self.thermal
+        if th is not None:
+            lim['thermal'] = 0.125 * h * h * self.phases[0].rho0 * th.cp / th.k
         g = max(math.sqrt(sum(a * a for a in self.body_acceleration(p)))
                 for p in self.phases)
         if g > 0:
@@ -516,7 +543,11 @@ class ThetaWCSPHScheme(Scheme):
                 props.append('divu')
             if self.contact_angle and name in self.interface[:2]:
                 props += WETTING_PROPS
+            if self.thermal is not None:
+                props += THERMAL_FLUID_PROPS
             return props
+        if self.thermal is not None:
+            return WALL_PROPS + THERMAL_WALL_PROPS
         if name in self.contact_angle:
             extra = WALL_COLOR_PROPS if self.wall_color else []
             return WALL_PROPS + WETTING_WALL_PROPS + extra
@@ -526,6 +557,8 @@ class ThetaWCSPHScheme(Scheme):
         if name in self.fluids:
             extra = (['nx', 'ny', 'nmag', 'kappa'] if self.interface is not None
                      and name in self.interface[:2] else [])
+            if self.thermal is not None:
+                extra += ['T', 'qw']
             return OUTPUT_PROPS + extra
         return ['x', 'y', 'z', 'u', 'v', 'w', 'p', 'theta', 'm', 'h', 'rho',
                 'pid', 'gid', 'tag']
@@ -552,8 +585,11 @@ class ThetaWCSPHScheme(Scheme):
                          extra_steppers=None, **kw):
         from pysph.solver.solver import Solver
         from pysph.sph.integrator import PECIntegrator
-        from mpsph.schemes.steps import PECStepVelocity, PECStepVelocityDensity
+        from mpsph.schemes.steps import (PECStepVelocity, PECStepVelocityDensity,
+                                         PECStepVelocityTemperature)
         step = PECStepVelocityDensity if self.density == 'continuity' else PECStepVelocity
+        if self.thermal is not None:
+            step = PECStepVelocityTemperature
         steppers = {name: step() for name in self.fluids}
         if extra_steppers:
             steppers.update(extra_steppers)
@@ -638,6 +674,11 @@ class ThetaWCSPHScheme(Scheme):
               for w in walls]
         if g2:
             groups.append(Group(equations=g2, real=False, name='walls'))
+        th = self.thermal
+        if th is not None and th.heated_walls:
+            groups.append(Group(equations=[
+                WallTemperatureDirichlet(dest=w, sources=fluids) for w in th.heated_walls],
+                real=False, name='wall_temperature'))
 
         smooth = bool(st) and self.curvature_smoothing
         if smooth:
@@ -687,6 +728,9 @@ class ThetaWCSPHScheme(Scheme):
                     rho_mean = ph.rho0
                 g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
                                           rho_mean=rho_mean, smoothed=smooth))
+            if th is not None:
+                g3 += th.force_equations(name, self.gravity)
+                continue
             ax, ay, az = self.body_acceleration(ph)
             if ax or ay or az:
                 g3.append(BodyAcceleration(dest=name, sources=None, gx=ax, gy=ay, gz=az))

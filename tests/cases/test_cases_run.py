@@ -45,7 +45,8 @@ VARIANTS = [('static_drop', ['--density', 'continuity']),
             ('static_drop', ['--curvature-smoothing']),
             ('hydrostatic_tank', ['--pressure-form', 'density_weighted']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
-            ('heated_cavity', ['--ga', '0.2']), ('rayleigh_taylor', ['--linear']),
+            ('heated_cavity', ['--ga', '0.2']), ('heated_cavity', ['--scheme', 'wcsph']),
+            ('rayleigh_taylor', ['--linear']),
             ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip'])]
 
 

@@ -80,6 +80,18 @@ def test_heated_cavity_ra1e5_at_40_across(tmp_path):
     assert abs(res['metrics']['density_excess']) < 0.005, res['metrics']
 
 
+def test_heated_cavity_with_wcsph_at_20_across(tmp_path):
+    """The same cavity with the Θ WCSPH scheme (c0 = 10 u_ref, 14 400 steps to t = 60),
+    20 × 20: measured Nu +5.7 %, u_max −2.0 %, v_max −17 % (ISPH with shifting at this
+    resolution: +2.7, +3.6, −12 %). Coarse bounds; the resolution study is in
+    docs/validation."""
+    res, _ = run_cli('heated_cavity', ['--scheme', 'wcsph', '--nx', '20'], tmp_path)
+    e = res['errors']
+    assert res['parameters']['scheme'] == 'wcsph' and res['steps'] == 14400
+    assert e['nu_avg'] < 0.08 and e['u_max'] < 0.05 and e['v_max'] < 0.25, e
+    assert res['metrics']['nu_imbalance'] < 0.01
+
+
 def test_rising_bubble_first_rise_velocity_peak_within_3_percent_at_nx_20(tmp_path):
     """Hysing et al. (2009) case 1 at 5 particles per radius, to t = 1.5 (the peak is at
     t = 0.92), at c0 = 10 √(gH): at this resolution the default 20 √(gH) lets the lowest
