@@ -27,6 +27,7 @@ import numpy as np
 from mpsph.case import MpsphCase, subplots
 from mpsph.postprocess import pairing_metrics
 from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_scheme
+from mpsph.schemes.isph import LIND_SHIFT
 from mpsph.validate import ParameterError, check_choice, check_positive, check_range
 
 GHIA_RE = (100, 400, 1000, 3200, 5000, 7500, 10000)
@@ -41,11 +42,6 @@ def ghia_centrelines(re):
     x, v = get_v_vs_x()
     return {'y': np.asarray(y), 'u': np.asarray(u[re]),
             'x': np.asarray(x), 'v': np.asarray(v[re])}
-
-
-# ISPH: Fickian shifting A = 2 (Lind et al. 2012) unless --shift says otherwise
-# (--shift 0 is the lecture's scheme; its error and failures are in docs/validation)
-ISPH_SHIFT = 2.0
 
 
 class LidDrivenCavity(MpsphCase):
@@ -130,7 +126,7 @@ class LidDrivenCavity(MpsphCase):
                                   dx=self.dx, tf=self.t_end, pfreq=10 ** 9, **kw)
         else:
             if getattr(self.options, 'shift', None) is None:
-                kw['shift'] = ISPH_SHIFT
+                kw['shift'] = LIND_SHIFT      # --shift 0: the lecture's scheme
             self.scheme.configure(dx=self.dx, mu=self.mu, u_ref=self.U, walls=walls,
                                   wall_model=self.wall_model, hdx=1.0, tf=self.t_end,
                                   pfreq=10 ** 9, **kw)

@@ -37,11 +37,10 @@ from mpsph.postprocess import pairing_metrics
 from mpsph.reference import DE_VAHL_DAVIS
 from mpsph.schemes import (ISPHProjectionScheme, Phase, ThermalModel, ThetaWCSPHScheme,
                            choose_scheme)
+from mpsph.schemes.isph import LIND_SHIFT
 from mpsph.validate import ParameterError, check_positive, check_range
 
-# ISPH: Fickian shifting A = 2 (Lind et al. 2012) unless --shift says otherwise
-# (--shift 0 is the lecture's scheme); WCSPH: c0 = 10 u_ref
-ISPH_SHIFT = 2.0
+# WCSPH: c0 = 10 u_ref
 C0_FACTOR = 10.0
 
 T_HOT, T_COLD = 1.0, 0.0
@@ -125,7 +124,7 @@ class DifferentiallyHeatedCavity(MpsphCase):
                 pfreq=10 ** 9, **kw)
         else:
             if getattr(self.options, 'shift', None) is None:
-                kw['shift'] = ISPH_SHIFT
+                kw['shift'] = LIND_SHIFT      # --shift 0: the lecture's scheme
             self.scheme.configure(dx=self.dx, mu=self.nu, u_ref=self.u_ref, hdx=1.0,
                                   gravity=(0.0, -self.g, 0.0), thermal=thermal,
                                   tf=self.t_end, pfreq=10 ** 9, **kw)

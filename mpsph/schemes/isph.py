@@ -54,6 +54,8 @@ from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
 
 CORRECTIONS = ('single', 'double')
+# Lind et al. (2012)'s Fickian shifting coefficient A, the cavities' default
+LIND_SHIFT = 2.0
 WALL_MODELS = ('dummy', 'ghost')
 
 FLUID_PROPS = ['qw', 'kth', 'cp', 'theta', 'p', 'mu', 'x0', 'y0', 'z0', 'u0', 'v0', 'w0', 'au', 'av',
@@ -95,6 +97,17 @@ class ThermalModel:
     def __repr__(self):
         return (f"ThermalModel(k={self.k}, cp={self.cp}, beta={self.beta}, T0={self.T0}, "
                 f"boussinesq={self.boussinesq}, heated_walls={self.heated_walls})")
+
+    def check(self, walls):
+        """A scheme's check of its ``thermal`` (self): the heated walls among ``walls``."""
+        unknown = set(self.heated_walls) - set(walls)
+        if unknown:
+            raise ParameterError(
+                f"mpsph: heated walls {sorted(unknown)} are not among walls {list(walls)}")
+
+    def dt_limit(self, h, rho0):
+        """The explicit conduction limit 0.125 h² ρ0 c_p / k."""
+        return 0.125 * h * h * rho0 * self.cp / self.k
 
     def force_equations(self, fluid, gravity):
         """Conduction, the heated walls' heat flow and the buoyancy of ``fluid`` (which
@@ -216,10 +229,7 @@ class ISPHProjectionScheme(Scheme):
         if self.thermal is not None:
             if not isinstance(self.thermal, ThermalModel):
                 raise ParameterError("mpsph: 'thermal' must be a ThermalModel or None")
-            unknown = set(self.thermal.heated_walls) - set(self.walls)
-            if unknown:
-                raise ParameterError(
-                    f"mpsph: heated walls {sorted(unknown)} are not among walls {self.walls}")
+            self.thermal.check(self.walls)
             if not self.thermal.boussinesq and self.correction != 'double':
                 raise ParameterError(
                     "mpsph: the non-Boussinesq model needs correction='double' (the "
@@ -261,7 +271,7 @@ class ISPHProjectionScheme(Scheme):
             lim['body_force'] = 0.25 * math.sqrt(h / g)
         th = self.thermal
         if th is not None:
-            lim['thermal'] = 0.125 * h * h * self.rho0 * th.cp / th.k
+            lim['thermal'] = th.dt_limit(h, self.rho0)
         return lim
 
     def thermal_values(self, coords):

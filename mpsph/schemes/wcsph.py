@@ -286,10 +286,7 @@ class ThetaWCSPHScheme(Scheme):
                 raise ParameterError(
                     "mpsph: the WCSPH scheme's thermal model is single-phase Boussinesq "
                     "(beyond Boussinesq: the ISPH scheme)")
-            unknown = set(self.thermal.heated_walls) - set(self.walls)
-            if unknown:
-                raise ParameterError(
-                    f"mpsph: heated walls {sorted(unknown)} are not among walls {self.walls}")
+            self.thermal.check(self.walls)
         if self.dx is not None:
             check_positive('dx', self.dx)
         if len(self.gravity) != 3:
@@ -382,7 +379,7 @@ class ThetaWCSPHScheme(Scheme):
             lim['bulk_viscous'] = 0.125 * h * h / self.bulk_viscosity
         th = self.thermal
         if th is not None:
-            lim['thermal'] = 0.125 * h * h * self.phases[0].rho0 * th.cp / th.k
+            lim['thermal'] = th.dt_limit(h, self.phases[0].rho0)
         g = max(math.sqrt(sum(a * a for a in self.body_acceleration(p)))
                 for p in self.phases)
         if g > 0:
