@@ -34,6 +34,14 @@ the particle's own κ): the equilibrium cap has one curvature, and with the raw 
 CSF's spurious current keeps the R0/Δx = 20 drop from coming to rest (θ_D = 50°: 58° ±
 6° instead of 51.2° ± 0.2°).
 
+The pressure term is the density-weighted inter-particle pressure of Adami et al. (2013)
+by default (``--pressure-form theta``: the lecture's Θ form). With the Θ form a gas
+particle beside the drop feels the liquid's Laplace pressure through the sum (p_a/Θ_a² +
+p_b/Θ_b²), while the density-scaled CSF gives it only ρ_G/⟨ρ⟩ of the force that balances
+that pressure: a particle-free gap of about 1.5 Δx opens around the drop (with a
+background pressure of 10 σ/R0 too) and the drops settle more slowly, further from θ_D
+(docs/benchmarks, "Wetting").
+
 The gas: the equilibrium shape does not depend on it without gravity (and only through
 Δρ with it); it sets how fast the drop gets there and damps it. A gas-free variant (the
 free surface's own CSF) is not included: its one-sided curvature on the lattice is too
@@ -68,9 +76,10 @@ class SessileDrop(MpsphCase):
     # defaults a subclass may change (one place)
     defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
                     substrate='slip')
-    # an equilibrium shape: the smoothed curvature lets it come to rest
+    # an equilibrium shape: the smoothed curvature lets it come to rest, and the
+    # density-weighted pressure closes the gap the Θ form opens between the phases
     # (docs/benchmarks, "Wetting")
-    scheme_defaults = {'curvature_smoothing': True}
+    scheme_defaults = {'curvature_smoothing': True, 'pressure': 'density_weighted'}
 
     def add_case_options(self, group):
         d = self.defaults
@@ -79,7 +88,13 @@ class SessileDrop(MpsphCase):
         group.add_argument('--eo', type=float, default=0.0,
                            help='Eötvös number Δρ g d²/σ (d = 2 R0), 0..1000 (0: no gravity).')
         group.add_argument('--radius', type=float, default=1.0,
-                           help='Radius R0 of the initial half-disc.')
+                           help='Radius R0 of the half-disc of the drop\'s area.')
+        group.add_argument('--initial-angle', type=float, default=90.0,
+                           dest='initial_angle',
+                           help='Contact angle of the initial circular cap (of the '
+                                'half-disc\'s area) in degrees, (0, 180); default 90: the '
+                                'half-disc. Above θ_D the drop spreads to equilibrium, '
+                                'below it recedes: both sides of a contact-angle hysteresis.')
         group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
         group.add_argument('--rho-liquid', type=float, default=1.0, dest='rho_liquid',
                            help='Liquid density ρ_L.')
@@ -115,6 +130,8 @@ class SessileDrop(MpsphCase):
         self.theta = check_range('theta', o.theta, lo=0.0, hi=180.0, lo_open=True,
                                  hi_open=True)
         self.eo = check_range('eo', o.eo, lo=0.0, hi=1e3)
+        self.theta0 = check_range('initial_angle', o.initial_angle, lo=0.0, hi=180.0,
+                                  lo_open=True, hi_open=True)
         self.R0 = check_positive('radius', o.radius)
         self.sigma = check_positive('sigma', o.sigma)
         self.rho_l = check_positive('rho_liquid', o.rho_liquid)
@@ -136,15 +153,23 @@ class SessileDrop(MpsphCase):
         self.t_end = 20 * t_cap if o.t_end is None else check_positive('t_end', o.t_end)
         self.c0 = self.mach_factor * max(math.sqrt(self.sigma / (self.rho_l * self.R0)),
                                          math.sqrt(self.g * self.R0))
-        ref = self.exact(0.5 * math.pi * self.R0 ** 2)
-        width = max(4 * self.R0, ref['w'] + 3 * self.R0) if o.width is None else o.width
-        height = max(self.R0, ref['h']) + 1.5 * self.R0 if o.height is None else o.height
+        area = 0.5 * math.pi * self.R0 ** 2
+        ref = self.exact(area)
+        self.start = sessile_cap(area, math.radians(self.theta0))
+        base = max(ref['w'], self.start['w'])
+        width = max(4 * self.R0, base + 3 * self.R0) if o.width is None else o.width
+        height = (max(self.R0, ref['h'], self.start['h']) + 1.5 * self.R0
+                  if o.height is None else o.height)
         # a whole number of spacings across the periodic box
         self.width = self.dx * round(check_range('width', width, lo=2.5 * self.R0) / self.dx)
         self.H = check_range('height', height, lo=1.5 * self.R0)
-        if self.width < ref['w'] + 4 * self.dx:
-            raise ParameterError(f"mpsph: width must exceed the equilibrium base "
-                                 f"{ref['w']:.3g} (got {self.width:g})")
+        if self.width < base + 4 * self.dx:
+            raise ParameterError(f"mpsph: width must exceed the equilibrium and initial "
+                                 f"bases, {base:.3g} (got {self.width:g})")
+        if self.H < max(ref['h'], self.start['h']) + 4 * self.dx:
+            raise ParameterError(f"mpsph: height must exceed the equilibrium and initial "
+                                 f"heights, {max(ref['h'], self.start['h']):.3g} "
+                                 f"(got {self.H:g})")
 
     def capillary_length(self):
         return (math.sqrt(self.sigma / ((self.rho_l - self.rho_g) * self.g)) if self.g
@@ -166,6 +191,7 @@ class SessileDrop(MpsphCase):
 
     def case_parameters(self):
         return dict(nx=self.nx, theta=self.theta, eo=self.eo, radius=self.R0,
+                    initial_angle=self.theta0,
                     sigma=self.sigma, rho_liquid=self.rho_l, mu_liquid=self.mu_l,
                     ohnesorge=self.oh, density_ratio=self.ratio,
                     viscosity_ratio=self.mu_ratio, g=self.g,
@@ -174,7 +200,7 @@ class SessileDrop(MpsphCase):
                     c0=self.c0, c_ratio=self.c_ratio,
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
                     curvature_smoothing=self.scheme.curvature_smoothing,
-                    density=self.scheme.density, kernel=self.scheme.kernel,
+                    pressure=self.scheme.pressure, density=self.scheme.density, kernel=self.scheme.kernel,
                     hdx=self.scheme.hdx)
 
     # -- scheme and particles -----------------------------------------------
@@ -207,11 +233,12 @@ class SessileDrop(MpsphCase):
         x, y = x.ravel(), y.ravel()
         fluid = (y > 0) & (y < self.H)
         xc = 0.5 * self.width
-        drop = fluid & (np.hypot(x - xc, y) < self.R0)
+        R, yc = self.start['R'], self.start['yc']
+        drop = fluid & (np.hypot(x - xc, y - yc) < R)
         # hydrostatic gas (zero at the lid), the liquid at the gas pressure at its
-        # base plus the half-disc's Laplace jump σ/R0 and its own hydrostatic gradient
+        # base plus the cap's Laplace jump σ/R and its own hydrostatic gradient
         p = self.rho_g * self.g * (self.H - y)
-        p_drop = (self.rho_g * self.g * self.H + self.sigma / self.R0 - self.rho_l * self.g * y)
+        p_drop = (self.rho_g * self.g * self.H + self.sigma / R - self.rho_l * self.g * y)
         p = np.where(drop, p_drop, p)
         arrays = []
         for name, sel in (('liquid', drop), ('gas', fluid & ~drop)):

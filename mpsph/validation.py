@@ -105,6 +105,14 @@ PLAN = {
                            ['t_merge', 'area_change']),
     'sessile_drop': ([(f'theta {t}', ['--theta', str(t)]) for t in (30, 50, 90)] +
                      [('theta 150', ['--theta', '150', '--t-end', '40'])] +
+                     # the other way to equilibrium: a cap below θ_D recedes, above spreads
+                     [('theta 30, from 20°', ['--theta', '30', '--initial-angle', '20']),
+                      ('theta 50, from 30°', ['--theta', '50', '--initial-angle', '30']),
+                      ('theta 150, from 170°', ['--theta', '150', '--initial-angle', '170',
+                                                '--t-end', '40'])] +
+                     # the lecture's Θ pressure form: the gap between the phases
+                     [('theta 150, Θ pressure', ['--theta', '150', '--t-end', '40',
+                                                 '--pressure-form', 'theta'])] +
                      [(f'theta 50, Eo {eo}', ['--eo', str(eo)]) for eo in (1, 10, 50)],
                      [10, 20, 40], ['theta_fit_error_deg', 'theta_local_error_deg', 'height',
                                     'base', 'profile']),
@@ -144,6 +152,8 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('rising_bubble', 'Bhaga C 1000:1', 80), ('rising_bubble', 'Bhaga A 1000:1', 80),
         ('rising_bubble', 'Bhaga B 1000:1', 80), ('rising_bubble', 'Bhaga D 1000:1', 80)} | {
         ('sessile_drop', v, 40) for v in ('theta 30', 'theta 90', 'theta 150',
+                                          'theta 30, from 20°', 'theta 50, from 30°',
+                                          'theta 150, from 170°', 'theta 150, Θ pressure',
                                           'theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
         ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 10',

@@ -156,37 +156,102 @@ class ContactAngleNormal(Equation):
 
 
 class WallColorExtrapolation(Equation):
-    r"""**Colour of a wetting wall's dummy particles, extrapolated from the fluid**
+    r"""**Colour of a wetting wall's dummy particles, extended along the contact angle**
 
-    As the wall velocity and pressure of [Adami2012]_ (Shepard average over the fluid
-    neighbours), for the colour:
+    As the wall velocity and pressure of [Adami2012]_ (a Shepard average over the fluid
+    neighbours), for the colour, each neighbour's colour carried to the wall particle
+    along its colour gradient (a first-order Taylor extension), clipped to [0, 1]:
 
     .. math::
 
-        c_w = \frac{\sum_f c_f W_{wf}}{\sum_f W_{wf}} \quad (\textstyle\sum_f W_{wf}
-        > 0), \qquad c_w = 0 \ \text{otherwise}.
+        c_w = \frac{\sum_f [c_f + |\nabla c|_f\,\hat{\mathbf{n}}_f\cdot
+        (\mathbf{r}_w - \mathbf{r}_f)] W_{wf}}{\sum_f W_{wf}}
+        \quad (\textstyle\sum_f W_{wf} > 0), \qquad c_w = 0 \ \text{otherwise},
+
+    with :math:`\hat{\mathbf{n}}_f` the fluid particle's normal as
+    :class:`ContactAngleNormal` turned it, from the previous evaluation (the colour
+    gradient of this one needs c_w). Near the contact line the wall's colour interface is
+    then the fluid interface continued at θ_D, where the plain Shepard average (the first
+    term alone) continues it at 90° whatever θ_D — a mirror image of the drop, whose
+    foot for θ_D ≠ 90° is a neck (θ_D > 90°) or a lens edge (θ_D < 90°) that pulls the
+    contact line towards 90°. Far from the interface (:math:`\hat{\mathbf{n}}_f = 0`)
+    both are the Shepard average; for θ_D = 90° they agree to first order.
 
     With it the colour gradient of a fluid particle beside the wall is summed over a
     full kernel support (fluid and wall), and the wall particles get a normal of
     their own, which :class:`ContactAngleNormal` turns to the contact angle (α = 1
     inside the wall): the curvature −∇·n̂ of the particles at the wall then sees
-    the prescribed angle on the wall side instead of a truncated sum. For θ_D = 90°
-    the wall colour is the fluid's mirror image, so a half-disc on the wall is the
-    same equilibrium as a full drop.
+    the prescribed angle on the wall side instead of a truncated sum. Measured on the
+    sessile drop at R0/Δx = 10 (``docs/benchmarks``, "Wetting"): 150° 145.4° with the
+    extension and :class:`WallPressureColorWeighted` against 142.4° with the Shepard
+    colour, 50° 52.0° / 52.1°, 90° 90.0° / 89.9°.
 
     .. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, J. Comput. Phys. 231 (2012) 7057.
 
-    Properties: ``d_color``, ``d_cww``, ``s_color``.
+    Properties: ``d_color``, ``d_cww``, ``s_color``, ``s_nmag``, ``s_nhx, s_nhy, s_nhz``.
     """
 
     def initialize(self, d_idx, d_color, d_cww):
         d_color[d_idx] = 0.0
         d_cww[d_idx] = 0.0
 
-    def loop(self, d_idx, d_color, d_cww, s_idx, s_color, WIJ):
-        d_color[d_idx] += s_color[s_idx] * WIJ
+    def loop(self, d_idx, d_color, d_cww, s_idx, s_color, s_nmag, s_nhx, s_nhy, s_nhz,
+             WIJ, XIJ):
+        dc = s_nmag[s_idx] * (s_nhx[s_idx] * XIJ[0] + s_nhy[s_idx] * XIJ[1] +
+                              s_nhz[s_idx] * XIJ[2])
+        d_color[d_idx] += (s_color[s_idx] + dc) * WIJ
         d_cww[d_idx] += WIJ
 
     def post_loop(self, d_idx, d_color, d_cww):
         if d_cww[d_idx] > 1e-12:
             d_color[d_idx] /= d_cww[d_idx]
+        if d_color[d_idx] < 0.0:
+            d_color[d_idx] = 0.0
+        if d_color[d_idx] > 1.0:
+            d_color[d_idx] = 1.0
+
+
+class WallPressureColorWeighted(Equation):
+    r"""**A wetting wall's pressure split by phase along its colour**
+
+    After :class:`mpsph.equations.walls.WallExtrapolationAdami` (same group, after it),
+    the Shepard part of the wall pressure, :math:`\bar p = \sum_f p_f W_{wf}/\sum_f
+    W_{wf}`, is replaced by the two phases' own averages weighted by the wall's colour
+    (:class:`WallColorExtrapolation`):
+
+    .. math::
+
+        p_w \mathrel{+}= c_w P_1 + (1 - c_w) P_2 - \bar p, \qquad
+        P_1 = \frac{\sum_f c_f p_f W_{wf}}{\sum_f c_f W_{wf}}, \quad
+        P_2 = \frac{\sum_f (1 - c_f) p_f W_{wf}}{\sum_f (1 - c_f) W_{wf}},
+
+    where both phases are in the wall particle's support (elsewhere :math:`p_w` is left
+    as it is). With the Shepard colour, :math:`c_w = \sum_f c_f W_{wf}/\sum_f W_{wf}`,
+    the correction vanishes identically; with the colour extended along θ_D it moves the
+    wall's pressure jump (the Laplace pressure) to the wall's colour interface, so that
+    the dummy particles below the contact line push the fluid as the continued interface
+    does, not as a 90° mirror of the drop.
+
+    Properties: ``d_p``, ``d_color``, ``d_ppl, d_pwl, d_ppg, d_pwg``, ``s_p``,
+    ``s_color``.
+    """
+
+    def initialize(self, d_idx, d_ppl, d_pwl, d_ppg, d_pwg):
+        d_ppl[d_idx] = 0.0
+        d_pwl[d_idx] = 0.0
+        d_ppg[d_idx] = 0.0
+        d_pwg[d_idx] = 0.0
+
+    def loop(self, d_idx, d_ppl, d_pwl, d_ppg, d_pwg, s_idx, s_p, s_color, WIJ):
+        c = s_color[s_idx]
+        d_ppl[d_idx] += c * s_p[s_idx] * WIJ
+        d_pwl[d_idx] += c * WIJ
+        d_ppg[d_idx] += (1.0 - c) * s_p[s_idx] * WIJ
+        d_pwg[d_idx] += (1.0 - c) * WIJ
+
+    def post_loop(self, d_idx, d_p, d_color, d_ppl, d_pwl, d_ppg, d_pwg):
+        if d_pwl[d_idx] > 1e-12 and d_pwg[d_idx] > 1e-12:
+            pbar = (d_ppl[d_idx] + d_ppg[d_idx]) / (d_pwl[d_idx] + d_pwg[d_idx])
+            p1 = d_ppl[d_idx] / d_pwl[d_idx]
+            p2 = d_ppg[d_idx] / d_pwg[d_idx]
+            d_p[d_idx] += d_color[d_idx] * p1 + (1.0 - d_color[d_idx]) * p2 - pbar

@@ -47,7 +47,8 @@ from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
 from mpsph.equations.walls import WallExtrapolationAdami
-from mpsph.equations.wetting import ContactAngleNormal, WallColorExtrapolation
+from mpsph.equations.wetting import (ContactAngleNormal, WallColorExtrapolation,
+                                     WallPressureColorWeighted)
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
@@ -70,7 +71,8 @@ THERMAL_WALL_PROPS = ['T', 'Tw', 'kth', 'wnx', 'wny', 'wnz', 'wdist']
 WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
 # ... and, with wall_color, a colour and a normal of their own
-WALL_COLOR_PROPS = ['color'] + INTERFACE_PROPS + WETTING_PROPS
+WALL_COLOR_PROPS = (['color'] + INTERFACE_PROPS + WETTING_PROPS +
+                    ['ppl', 'pwl', 'ppg', 'pwg'])    # the pressure split by phase
 # time-step limits of optional terms: (the term, the option that switches it off), so
 # that a run says when one of them sets the step
 OPTIONAL_LIMITS = {'viscous_transpose': ('(∇u)ᵀ·∇μ term', '--no-viscous-transpose'),
@@ -144,10 +146,12 @@ class ThetaWCSPHScheme(Scheme):
         depth of each particle below the surface (``make_wall_array(normal=,
         depth=)``).
     wall_color : bool
-        The wetting walls take a colour extrapolated from the fluid and a
-        normal turned to the contact angle, and enter the fluid's colour
-        gradient and curvature sums (:class:`mpsph.equations.wetting.
-        WallColorExtrapolation`; default on). Off: those sums stop at the wall.
+        The wetting walls take the fluid's colour extended along the contact
+        angle, a normal turned to it and their pressure jump where that colour
+        has it, and enter the fluid's colour gradient and curvature sums
+        (:class:`mpsph.equations.wetting.WallColorExtrapolation`,
+        :class:`~mpsph.equations.wetting.WallPressureColorWeighted`; default
+        on). Off: those sums stop at the wall.
     wetting_width : float
         Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
         (default: that largest value, at which the wall's first dummy layer
@@ -669,6 +673,8 @@ class ThetaWCSPHScheme(Scheme):
         # 2. wall extrapolation (needs the fluids' pressure from group 1)
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)
               for w in walls]
+        # ... a wetting wall's pressure jump where its colour has it
+        g2 += [WallPressureColorWeighted(dest=w, sources=st_phases) for w in color_walls]
         if g2:
             groups.append(Group(equations=g2, real=False, name='walls'))
         th = self.thermal

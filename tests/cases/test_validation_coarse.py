@@ -123,18 +123,24 @@ def test_rayleigh_taylor_linear_growth_within_20_percent_at_nx_32(tmp_path):
     assert res['metrics']['amplitude'][0] == pytest.approx(0.005, rel=0.01)
 
 
-def test_sessile_drop_angle_at_nx_10_and_its_symmetry(tmp_path):
-    """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10 (the angle is
-    steady from t ≈ 4 at this resolution). Measured (smoothed curvature, the case's
-    default): apparent angle 52.6° over the last quarter (52.5° at t = 10), height
-    +2.7 % against the cap of the drop's area (the 2° / 2 % goals are met at nx 20, not
-    at this resolution: see docs/benchmarks); raw curvature 52.9° / +3.0 %, without the
-    wall colour (--no-wall-color) 55.2° at t = 20. The bound asserted is what nx = 10
-    gives, with margin."""
-    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path)
+def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
+    """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10, started from the
+    half-disc (90°: the drop spreads) and from a 30° cap of the same area (it recedes,
+    overshoots to 54.5° at t = 3 and comes back). Measured (density-weighted pressure and
+    smoothed curvature, the case's defaults): 52.3° from 90° (height +2.2 %), 50.0° from
+    30° (+0.1 %, to t = 20): where the contact line stops depends on the way there by
+    0.4 Δx per side (2°) at this resolution. The bounds asserted are those with margin."""
+    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path / 'from90')
     m = res['metrics']
     assert res['parameters']['curvature_smoothing']
-    assert abs(m['theta_fit'] - 50.0) < 4.0, m['theta_fit']
-    assert res['errors']['height'] < 0.05, res['errors']
+    assert res['parameters']['pressure'] == 'density_weighted'
+    assert abs(m['theta_fit'] - 50.0) < 3.5, m['theta_fit']
+    assert res['errors']['height'] < 0.04, res['errors']
     # a symmetric start stays symmetric
     assert m['centroid_drift'] < 1e-6 and m['angle_asymmetry'] < 1e-3
+    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10', '--initial-angle', '30'],
+                     tmp_path / 'from30')
+    m = res['metrics']
+    assert abs(m['theta_fit_t'][0] - 30.0) < 2.0, m['theta_fit_t'][0]
+    assert abs(m['theta_fit'] - 50.0) < 1.5, m['theta_fit']
+    assert res['errors']['height'] < 0.02, res['errors']

@@ -165,3 +165,75 @@ def test_wall_colour_is_the_mirror_of_a_vertical_interface():
         assert c + key[(round(-a / dx * 2), round(b / dx * 2))] == pytest.approx(1.0, abs=1e-12)
     far = top & (np.abs(wall.x) > 3 * HDX * dx)
     assert np.allclose(wall.color[far], (wall.x[far] > 0).astype(float))
+
+
+def inclined_colour_field(theta_deg, gmag=2.0):
+    """Fluid above a wall (`wall_lattice`) carrying the linear colour field c = 1/2 +
+    g s of the signed distance s to a line through the origin that meets the wall at
+    θ (through the c > 1/2 side), with n̂ and |∇c| = g the field's own, as
+    ContactAngleNormal leaves them at θ_D = θ."""
+    x, y, fluid, dx = wall_lattice()
+    t = np.radians(theta_deg)
+    n = np.array([np.sin(t), -np.cos(t)])       # into c > 1/2, at θ from the wall
+    s = x * n[0] + y * n[1]
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=0.5 + gmag * s[fluid])
+    pa.nhx[:], pa.nhy[:], pa.nmag[:], pa.nflag[:] = n[0], n[1], gmag, 1.0
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    for p in ('color', 'cww', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg',
+              'ppl', 'pwl', 'ppg', 'pwg'):
+        wall.add_property(p)
+    return pa, wall, 0.5 + gmag * s[~fluid], dx
+
+
+@pytest.mark.parametrize('theta', [30.0, 90.0, 150.0])
+def test_wall_colour_continues_a_linear_colour_field_at_the_contact_angle(theta):
+    """The extension along the fluid's gradient reproduces a linear colour field in the
+    wall exactly (where it stays inside [0, 1]); the Shepard average alone (n̂ = 0)
+    mirrors it, off by O(g h) except at 90°."""
+    from mpsph.equations.wetting import WallColorExtrapolation
+    pa, wall, exact, dx = inclined_colour_field(theta)
+    group = [Group(equations=[WallColorExtrapolation(dest='wall', sources=['fluid'])])]
+    evaluate([pa, wall], group, WendlandQuintic(dim=2))
+    # unclipped, with fluid in the kernel support (the deepest layer has none)
+    inside = (exact > 0.0) & (exact < 1.0) & (np.abs(wall.x) < 0.3) & (wall.cww > 1e-12)
+    assert inside.sum() > 20
+    assert np.allclose(wall.color[inside], exact[inside], atol=1e-12)
+    assert np.all((wall.color >= 0) & (wall.color <= 1))
+    pa.nmag[:] = 0.0
+    evaluate([pa, wall], group, WendlandQuintic(dim=2))
+    off = np.abs(wall.color[inside] - exact[inside]).max()
+    if theta == 90.0:
+        assert off < 1e-12
+    else:
+        assert off > 0.1, off
+
+
+def test_wall_pressure_takes_each_phase_s_pressure_on_its_side_of_the_wall_colour():
+    """Fluid pressures P1 (c = 1) and P2 (c = 0) either side of a 150° line: after the
+    Adami extrapolation the colour-weighted wall pressure is c_w P1 + (1 − c_w) P2
+    wherever both phases are in support, and with the Shepard colour it is the Adami
+    pressure unchanged."""
+    from mpsph.equations.walls import WallExtrapolationAdami
+    from mpsph.equations.wetting import WallColorExtrapolation, WallPressureColorWeighted
+    pa, wall, exact, dx = inclined_colour_field(150.0)
+    side = pa.color > 0.5
+    pa.color[:] = side.astype(float)
+    pa.p[:] = np.where(side, 2.0, 0.5)
+    kernel = WendlandQuintic(dim=2)
+    adami = [Group(equations=[WallExtrapolationAdami(dest='wall', sources=['fluid'])])]
+    evaluate([pa, wall], adami, kernel)
+    p_adami = wall.p.copy()
+    both = [Group(equations=[WallColorExtrapolation(dest='wall', sources=['fluid'])]),
+            Group(equations=[WallExtrapolationAdami(dest='wall', sources=['fluid']),
+                             WallPressureColorWeighted(dest='wall', sources=['fluid'])])]
+    pa.nmag[:] = 0.0      # the Shepard colour: no change
+    evaluate([pa, wall], both, kernel)
+    assert np.allclose(wall.p, p_adami, atol=1e-12)
+    pa.nmag[:] = 2.0      # the colour extended at 150°
+    evaluate([pa, wall], both, kernel)
+    mixed = (wall.pwl > 1e-12) & (wall.pwg > 1e-12)
+    assert mixed.sum() >= 6
+    assert np.allclose(wall.p[mixed], 2.0 * wall.color[mixed] + 0.5 * (1 - wall.color[mixed]),
+                       atol=1e-12)
+    assert np.allclose(wall.p[~mixed], p_adami[~mixed], atol=1e-12)
+    assert np.abs(wall.p - p_adami).max() > 0.1
