@@ -25,9 +25,15 @@ difference of its two local angles.
 
 The substrate is free-slip by default (``--substrate``): the equilibrium does not depend
 on it, and a no-slip wall holds the contact line back (it moves only by the numerical
-slip). The substrate's dummy particles take the fluid's extrapolated colour and a normal
-at θ_D (``--no-wall-color``: without, the colour-gradient and curvature sums stop at the
-wall; measured on the 90° half-disc at R0/Δx = 10: 93.7° instead of 89.3°).
+slip). The substrate's dummy particles take the fluid's colour continued into the wall
+along θ_D, a normal at θ_D and their pressure jump where that colour has it
+(``--no-wall-color``: without, the colour-gradient and curvature sums stop at the wall;
+measured on the 90° half-disc at R0/Δx = 10: 93.7° instead of 89.3°).
+
+Where the contact line stops depends on the way there by a fraction of a particle
+spacing (docs/benchmarks, "Wetting": at R0/Δx = 10, 52.0° from the half-disc and 49.9°
+from a 30° cap at θ_D = 50°): ``--initial-angle`` starts the drop as the cap of the same
+area at another angle, to approach the equilibrium from the other side.
 
 The CSF force takes the smoothed curvature by default (``--no-curvature-smoothing``:
 the particle's own κ): the equilibrium cap has one curvature, and with the raw κ the
