@@ -126,10 +126,11 @@ def test_rayleigh_taylor_linear_growth_within_20_percent_at_nx_32(tmp_path):
 def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10, started from the
     half-disc (90°: the drop spreads) and from a 30° cap of the same area (it recedes,
-    overshoots to 54.5° at t = 3 and comes back). Measured (density-weighted pressure and
-    smoothed curvature, the case's defaults): 52.3° from 90° (height +2.2 %), 50.0° from
-    30° (+0.1 %, to t = 20): where the contact line stops depends on the way there by
-    0.4 Δx per side (2°) at this resolution. The bounds asserted are those with margin."""
+    overshoots and comes back). Measured (the case's defaults: density-weighted pressure,
+    wall colour along θ_D, smoothed curvature; to t = 20): 52.0° from 90° (height
+    +2.1 %), 49.9° from 30° (+0.0 %): where the contact line stops depends on the way
+    there by 0.4 Δx per side (2°) at this resolution. The bounds asserted are those with
+    margin."""
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path / 'from90')
     m = res['metrics']
     assert res['parameters']['curvature_smoothing']
