@@ -221,13 +221,14 @@ class WallPressureColorWeighted(Equation):
 
     .. math::
 
-        p_w \mathrel{+}= c_w P_1 + (1 - c_w) P_2 - \bar p, \qquad
-        P_1 = \frac{\sum_f c_f p_f W_{wf}}{\sum_f c_f W_{wf}}, \quad
+        p_w \mathrel{+}= c_w P_1 + (1 - c_w) P_2 - \bar p = (c_w - \bar c)(P_1 - P_2),
+        \qquad P_1 = \frac{\sum_f c_f p_f W_{wf}}{\sum_f c_f W_{wf}}, \quad
         P_2 = \frac{\sum_f (1 - c_f) p_f W_{wf}}{\sum_f (1 - c_f) W_{wf}},
 
-    where both phases are in the wall particle's support (elsewhere :math:`p_w` is left
-    as it is). With the Shepard colour, :math:`c_w = \sum_f c_f W_{wf}/\sum_f W_{wf}`,
-    the correction vanishes identically; with the colour extended along θ_D it moves the
+    with :math:`\bar c = \sum_f c_f W_{wf}/\sum_f W_{wf}` the Shepard colour, where both
+    phases are in the wall particle's support (elsewhere :math:`p_w` is left as it is).
+    With the Shepard colour (:math:`c_w = \bar c`) the correction vanishes identically;
+    with the colour extended along θ_D it moves the
     wall's pressure jump (the Laplace pressure) to the wall's colour interface, so that
     the dummy particles below the contact line push the fluid as the continued interface
     does, not as a 90° mirror of the drop.
@@ -251,7 +252,6 @@ class WallPressureColorWeighted(Equation):
 
     def post_loop(self, d_idx, d_p, d_color, d_ppl, d_pwl, d_ppg, d_pwg):
         if d_pwl[d_idx] > 1e-12 and d_pwg[d_idx] > 1e-12:
-            pbar = (d_ppl[d_idx] + d_ppg[d_idx]) / (d_pwl[d_idx] + d_pwg[d_idx])
-            p1 = d_ppl[d_idx] / d_pwl[d_idx]
-            p2 = d_ppg[d_idx] / d_pwg[d_idx]
-            d_p[d_idx] += d_color[d_idx] * p1 + (1.0 - d_color[d_idx]) * p2 - pbar
+            cbar = d_pwl[d_idx] / (d_pwl[d_idx] + d_pwg[d_idx])
+            d_p[d_idx] += ((d_color[d_idx] - cbar) *
+                           (d_ppl[d_idx] / d_pwl[d_idx] - d_ppg[d_idx] / d_pwg[d_idx]))
