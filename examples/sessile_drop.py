@@ -206,6 +206,7 @@ class SessileDrop(MpsphCase):
                     c0=self.c0, c_ratio=self.c_ratio,
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
                     curvature_smoothing=self.scheme.curvature_smoothing,
+                    normal_smoothing=self.scheme.normal_smoothing,
                     pressure=self.scheme.pressure, density=self.scheme.density,
                     kernel=self.scheme.kernel, hdx=self.scheme.hdx)
 

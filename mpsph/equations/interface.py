@@ -9,6 +9,9 @@ References
 .. [Adami2010] S. Adami, X. Y. Hu, N. A. Adams, "A new surface-tension formulation for
    multi-phase SPH using a reproducing divergence approximation", J. Comput. Phys.
    229 (2010) 5011.
+.. [Olejnik2020] M. Olejnik, J. Pozorski, "A robust method for wetting phenomena within
+   smoothed particle hydrodynamics", Flow Turbul. Combust. 104 (2020) 297: the normals
+   from the smoothed vector field.
 .. [Pozorski2023] the lecture in ``shared/lecture``: "SPH representation of surface
    tension" and "Interfacial area density; squircle".
 """
@@ -131,6 +134,56 @@ class UnitNormalThreshold(Equation):
             d_nhx[d_idx] = d_nx[d_idx] / mag
             d_nhy[d_idx] = d_ny[d_idx] / mag
             d_nhz[d_idx] = d_nz[d_idx] / mag
+
+
+class NormalSmoothing(Equation):
+    r"""**Unit normal from the kernel-smoothed normal vector field** (after [Olejnik2020]_)
+
+    Olejnik & Pozorski compute the interface normals "by applying a specific
+    smoothing to the field of vectors, and not the phase indicator function".
+    Here the colour-gradient vectors :math:`\mathbf{n}_b` of
+    :class:`ColorGradientNumberDensity` are averaged over the kernel with the
+    volumes :math:`V_b = 1/\Theta_b`, and the direction of the average is the
+    unit normal (our choice of the smoothing: a kernel average, the paper's
+    form could not be consulted):
+
+    .. math::
+
+        \hat{\mathbf{n}}_a = N_a\,
+            \frac{\sum_b \mathbf{n}_b W_{ab} V_b}{|\sum_b \mathbf{n}_b W_{ab} V_b|} .
+
+    Only the direction changes: :math:`|\mathbf{n}_a|` (the CSF delta) and the
+    reliability flag :math:`N_a` stay those of :class:`UnitNormalThreshold`,
+    which must run before, in an earlier group (the sums read the neighbours'
+    finished :math:`\mathbf{n}_b`). The sum is weighted by :math:`|\mathbf{n}_b|`
+    (the bulk's zero vectors add nothing), so it keeps a straight interface's
+    normal exactly and turns a curved one's by O(h²κ²).
+
+    Properties: ``d_nflag``, ``d_nhx, d_nhy, d_nhz``, ``s_nx, s_ny, s_nz``, ``s_theta``.
+    """
+
+    def initialize(self, d_idx, d_nhx, d_nhy, d_nhz):
+        d_nhx[d_idx] = 0.0
+        d_nhy[d_idx] = 0.0
+        d_nhz[d_idx] = 0.0
+
+    def loop(self, d_idx, d_nhx, d_nhy, d_nhz, s_idx, s_nx, s_ny, s_nz, s_theta, WIJ):
+        w = WIJ / s_theta[s_idx]
+        d_nhx[d_idx] += s_nx[s_idx] * w
+        d_nhy[d_idx] += s_ny[s_idx] * w
+        d_nhz[d_idx] += s_nz[s_idx] * w
+
+    def post_loop(self, d_idx, d_nflag, d_nhx, d_nhy, d_nhz):
+        mag = sqrt(d_nhx[d_idx] * d_nhx[d_idx] + d_nhy[d_idx] * d_nhy[d_idx] +
+                   d_nhz[d_idx] * d_nhz[d_idx])
+        if d_nflag[d_idx] > 0.5 and mag > 1e-12:
+            d_nhx[d_idx] /= mag
+            d_nhy[d_idx] /= mag
+            d_nhz[d_idx] /= mag
+        else:
+            d_nhx[d_idx] = 0.0
+            d_nhy[d_idx] = 0.0
+            d_nhz[d_idx] = 0.0
 
 
 class CurvatureRenormalized(Equation):

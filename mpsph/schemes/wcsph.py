@@ -42,7 +42,7 @@ from mpsph.equations.eos import BulkViscousPressure, TaitEOSPhase
 from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
     ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
-    SurfaceForceCSF, UnitNormalThreshold)
+    NormalSmoothing, SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
@@ -152,6 +152,11 @@ class ThetaWCSPHScheme(Scheme):
         (:class:`mpsph.equations.wetting.WallColorExtrapolation`,
         :class:`~mpsph.equations.wetting.WallPressureColorWeighted`; default
         on). Off: those sums stop at the wall.
+    normal_smoothing : bool
+        Unit normals from the kernel-averaged colour-gradient vectors
+        (:class:`mpsph.equations.interface.NormalSmoothing`, after Olejnik &
+        Pozorski 2020), before the contact-angle correction; one neighbour pass
+        more (default off).
     wetting_width : float
         Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
         (default: that largest value, at which the wall's first dummy layer
@@ -225,7 +230,8 @@ class ThetaWCSPHScheme(Scheme):
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
-                 wetting_width=None, wall_color=True, curvature_smoothing=False,
+                 wetting_width=None, wall_color=True, normal_smoothing=False,
+                 curvature_smoothing=False,
                  viscous_transpose=False, bulk_viscosity=0.0, thermal=None, tf=1.0,
                  pfreq=None):
         self.phases = list(phases)
@@ -248,6 +254,7 @@ class ThetaWCSPHScheme(Scheme):
         self.contact_angle = dict(contact_angle or {})
         self.wetting_width = wetting_width
         self.wall_color = wall_color
+        self.normal_smoothing = normal_smoothing
         self.curvature_smoothing = curvature_smoothing
         self.viscous_transpose = viscous_transpose
         self.bulk_viscosity = bulk_viscosity
@@ -454,12 +461,17 @@ class ThetaWCSPHScheme(Scheme):
                            default=None,
                            help='Wetting walls without a colour of their own: the colour '
                                 'gradient and curvature sums stop at the wall.')
+        group.add_argument('--normal-smoothing', action=argparse.BooleanOptionalAction,
+                           dest='normal_smoothing', default=None,
+                           help='Unit normals from the kernel-averaged colour-gradient '
+                                'vectors (Olejnik & Pozorski 2020; one neighbour pass '
+                                'more; default off).')
 
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
-                  'normal_epsilon', 'csf_density_scaling', 'wall_color',
+                  'normal_epsilon', 'csf_density_scaling', 'wall_color', 'normal_smoothing',
                   'curvature_smoothing', 'viscous_transpose', 'bulk_viscosity'):
             v = getattr(options, k, None)
             if v is not None:
@@ -654,21 +666,29 @@ class ThetaWCSPHScheme(Scheme):
                                                       dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
-                # walls of one contact angle share one correction
-                for theta in sorted(set(self.contact_angle.values())):
-                    g1.append(ContactAngleNormal(dest=name, sources=same_angle(theta),
-                                                 theta=theta, width=width))
         for w in walls:
             g1.append(NumberDensitySummation(dest=w, sources=everything))
         for w in color_walls:
             # the wall's own normal: its colour gradient from the fluid (zero where no
-            # fluid is near), turned to the contact angle (α = 1 inside the wall)
-            theta = self.contact_angle[w]
+            # fluid is near), turned to the contact angle below (α = 1 inside the wall)
             g1 += [ColorGradientNumberDensity(dest=w, sources=st_phases, dim=self.dim),
-                   UnitNormalThreshold(dest=w, sources=None, epsilon=self.normal_epsilon),
-                   ContactAngleNormal(dest=w, sources=same_angle(theta), theta=theta,
-                                      width=width)]
-        groups.append(Group(equations=g1, real=False, name='density_normal'))
+                   UnitNormalThreshold(dest=w, sources=None, epsilon=self.normal_epsilon)]
+        # 1b. the smoothed normal's direction (needs every neighbour's n: a pass of its
+        # own), then the contact-angle correction (walls of one angle share one)
+        turn = []
+        for name in st_phases + color_walls:
+            if self.normal_smoothing:
+                turn.append(NormalSmoothing(dest=name, sources=st_phases + color_walls))
+            thetas = ([self.contact_angle[name]] if name in color_walls
+                      else sorted(set(self.contact_angle.values())))
+            turn += [ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
+                                        width=width) for theta in thetas]
+        if self.normal_smoothing:
+            groups.append(Group(equations=g1, real=False, name='density_normal'))
+            if turn:
+                groups.append(Group(equations=turn, real=False, name='normal'))
+        else:
+            groups.append(Group(equations=g1 + turn, real=False, name='density_normal'))
 
         # 2. wall extrapolation (needs the fluids' pressure from group 1)
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)

@@ -6,7 +6,8 @@ from pysph.sph.equation import Group
 
 from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
-                                       CurvatureSmoothing, UnitNormalThreshold)
+                                       CurvatureSmoothing, NormalSmoothing,
+                                       UnitNormalThreshold)
 from tests.helpers import evaluate, fluid_array, lattice, rings, shells
 
 KERNEL = WendlandQuintic(dim=2)
@@ -14,7 +15,7 @@ HDX = 1.5
 EPS = 0.02
 
 
-def interface_groups(names, dim=2, smoothing=False):
+def interface_groups(names, dim=2, smoothing=False, normal_smoothing=False):
     g1 = []
     for n in names:
         g1 += [NumberDensitySummation(dest=n, sources=names),
@@ -22,6 +23,9 @@ def interface_groups(names, dim=2, smoothing=False):
                UnitNormalThreshold(dest=n, sources=None, epsilon=EPS)]
     g2 = [CurvatureRenormalized(dest=n, sources=names, dim=dim) for n in names]
     groups = [Group(equations=g1, real=False), Group(equations=g2, real=False)]
+    if normal_smoothing:
+        groups.insert(1, Group(equations=[NormalSmoothing(dest=n, sources=names)
+                                          for n in names], real=False))
     if smoothing:
         groups.append(Group(equations=[CurvatureSmoothing(dest=n, sources=names)
                                        for n in names], real=False))
@@ -66,14 +70,14 @@ def test_flat_interface_delta_integrates_to_one():
     assert np.all(pa.nflag[far] == 0)
 
 
-def circle_drop(R_over_dx, jitter, rng, R=0.25, smoothing=False):
+def circle_drop(R_over_dx, jitter, rng, R=0.25, smoothing=False, normal_smoothing=False):
     dx = R / R_over_dx
     x, y = rings(R + 12 * dx, dx, jitter, rng)
     inside = np.hypot(x, y) < R
     drop = fluid_array('drop', x[inside], y[inside], dx, color=1.0)
     matrix = fluid_array('matrix', x[~inside], y[~inside], dx, color=0.0)
-    evaluate([drop, matrix], interface_groups(['drop', 'matrix'], smoothing=smoothing),
-             KERNEL)
+    evaluate([drop, matrix], interface_groups(['drop', 'matrix'], smoothing=smoothing,
+                                              normal_smoothing=normal_smoothing), KERNEL)
     return drop, matrix
 
 
@@ -157,3 +161,51 @@ def test_curvature_smoothing_reproduces_a_constant():
     f = pa.nflag > 0
     assert np.allclose(pa.ksm[f], 3.7, rtol=1e-12)
     assert np.all(pa.ksm[~f] == 0.0)
+
+
+def normal_angle_error(pas):
+    """Largest angle [deg] between n̂ and the radial direction over the reliable particles."""
+    err = []
+    for pa in pas:
+        f = pa.nflag > 0
+        r = np.hypot(pa.x[f], pa.y[f])
+        # n̂ points into the drop: along −r̂
+        c = -(pa.nhx[f] * pa.x[f] + pa.nhy[f] * pa.y[f]) / r
+        err.append(np.degrees(np.arccos(np.clip(c, -1, 1))))
+    return np.concatenate(err)
+
+
+@pytest.mark.parametrize('R_over_dx', [5, 10, 20])
+def test_normal_smoothing_straightens_the_normals_of_a_jittered_circle(R_over_dx, rng):
+    """The kernel average of the colour-gradient vectors turns each unit normal closer
+    to the circle's radius where the particles are jittered, and keeps the curvature:
+    same |n| (delta), same flags, mean κR within the raw test's bound."""
+    seed = rng.integers(1 << 30)
+    raw = circle_drop(R_over_dx, 0.1, np.random.default_rng(seed))
+    smooth = circle_drop(R_over_dx, 0.1, np.random.default_rng(seed), normal_smoothing=True)
+    for a, b in zip(raw, smooth):
+        assert np.array_equal(a.nflag, b.nflag)
+        assert np.allclose(a.nmag, b.nmag, atol=1e-14)
+        assert np.all(b.nhx[b.nflag == 0] == 0) and np.all(b.nhy[b.nflag == 0] == 0)
+    e_raw, e_smooth = normal_angle_error(raw), normal_angle_error(smooth)
+    # measured (jitter 0.1 dx, R/dx 5, 10, 20, two seeds): max 5.6-6.0 deg raw, 2.1-3.3
+    # smoothed; rms 1.9-2.3 raw, 0.76-1.1 smoothed; mean kR 1.0013-1.022 / 0.998-1.018
+    assert e_smooth.max() < 0.75 * e_raw.max(), (e_raw.max(), e_smooth.max())
+    assert np.sqrt(np.mean(e_smooth ** 2)) < 0.75 * np.sqrt(np.mean(e_raw ** 2))
+    kappa = np.concatenate([pa.kappa[pa.nflag > 0] for pa in smooth])
+    nmag = np.concatenate([pa.nmag[pa.nflag > 0] for pa in smooth])
+    assert abs(np.sum(kappa * nmag) / np.sum(nmag) * 0.25 - 1.0) < 0.05
+
+
+def test_normal_smoothing_keeps_a_flat_interface_s_normal():
+    """A lattice-aligned flat interface: every vector is already along +y; the smoothed
+    normal is exactly the raw one."""
+    n = 40
+    dx = 1.0 / n
+    x, y = lattice(n, dx)
+    pa = fluid_array('fluid', x, y, dx, color=(y > 0.5).astype(float))
+    evaluate([pa], interface_groups(['fluid'], normal_smoothing=True), KERNEL)
+    band = (pa.nflag > 0) & (pa.x > 0.2) & (pa.x < 0.8)
+    assert band.sum() >= 96      # 4 reliable rows × 24 columns
+    assert np.allclose(pa.nhy[band], 1.0, atol=1e-12)
+    assert np.allclose(pa.nhx[band], 0.0, atol=1e-12)
