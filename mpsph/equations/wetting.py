@@ -177,6 +177,13 @@ class WallColorExtrapolation(Equation):
     contact line towards 90°. Far from the interface (:math:`\hat{\mathbf{n}}_f = 0`)
     both are the Shepard average; for θ_D = 90° they agree to first order.
 
+    That holds for a colour field that is linear across the kernel (tested). The
+    particles carry a step, whose Shepard colour and gradient do not satisfy
+    c − 1/2 = |∇c| × distance: measured under a straight sharp interface meeting the
+    wall at θ_D (``benchmarks/wetting_straight_interface.py``), the wall's c = 1/2 line
+    lies 1.2 / 2.4 Δx (first / second dummy layer) off the line continued at θ_D at
+    30° and 150° (0.06 Δx at 90°), towards the mirror image.
+
     With it the colour gradient of a fluid particle beside the wall is summed over a
     full kernel support (fluid and wall), and the wall particles get a normal of
     their own, which :class:`ContactAngleNormal` turns to the contact angle (α = 1
