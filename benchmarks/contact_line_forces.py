@@ -16,7 +16,6 @@ moving. The drop's own case options must be repeated after ``--``::
 Writes ``contact_line_forces.json`` beside the run's outputs.
 """
 import argparse
-import glob
 import json
 import os
 import sys
@@ -28,10 +27,6 @@ TERMS = {'pressure': lambda n: n.startswith('PressureForce'),
                                             'InterfaceLength', 'SurfaceForceCSF'),
          'viscous': lambda n: n.startswith('Viscous')}
 
-
-def output_files(run_dir):
-    files = glob.glob(os.path.join(run_dir, '*.hdf5')) + glob.glob(os.path.join(run_dir, '*.npz'))
-    return sorted(files, key=lambda f: int(os.path.splitext(f)[0].rsplit('_', 1)[-1]))
 
 
 def main(argv=None):
@@ -45,7 +40,7 @@ def main(argv=None):
                     help='"Near the wall": interface particles below this many dx.')
     args = ap.parse_args(own)
 
-    from pysph.solver.utils import load
+    from pysph.solver.utils import get_files, load
     from pysph.sph.equation import Group
     from pysph.tools.sph_evaluator import SPHEvaluator
 
@@ -65,7 +60,7 @@ def main(argv=None):
     variants = [('total', groups)] + [(k, only(v)) for k, v in TERMS.items()]
     evaluators = {}
     acc = {}
-    files = output_files(args.run_dir)[-args.last:]
+    files = get_files(args.run_dir)[-args.last:]
     for fn in files:
         saved = load(fn)['arrays']
         for name in ('liquid', 'gas'):
@@ -83,20 +78,20 @@ def main(argv=None):
                     pa.get(prop, only_real_particles=False)[:] = s.get(prop)[real]
         liq = arrays['liquid']
         sign = np.sign(liq.x - np.sum(liq.x * liq.m) / np.sum(liq.m))
-        for label, eqs in [('prepare', groups)] + variants:
-            # 'prepare': one full evaluation first, for the normals n̂ that the wall's
-            # colour extension reads from the previous evaluation
-            for pa in app.particles:
-                pa.au[:] = 0.0
-                pa.av[:] = 0.0
+        for label, eqs in variants:
             if label not in evaluators:
                 evaluators[label] = SPHEvaluator(app.particles, eqs, dim=app.scheme.dim,
                                                  kernel=kernel, domain_manager=domain)
             else:
                 evaluators[label].update()
+            if label == 'total':
+                # once more first: the wall's colour extension reads the normals n̂ of
+                # the previous evaluation
+                evaluators[label].evaluate()
+            for pa in app.particles:
+                pa.au[:] = 0.0
+                pa.av[:] = 0.0
             evaluators[label].evaluate()
-            if label == 'prepare':
-                continue
             dx = app.dx
             intf = liq.nmag > 0.5 * np.max(liq.nmag)
             for region, sel in (('near the wall', intf & (liq.y < args.wall_rows * dx)),

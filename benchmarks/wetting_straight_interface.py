@@ -21,6 +21,7 @@ Prints both and writes ``wetting_straight_interface.json`` and ``.png`` to ``--o
     python benchmarks/wetting_straight_interface.py
 """
 import argparse
+import functools
 import json
 import os
 import sys
@@ -32,7 +33,9 @@ N = 32
 OFFSETS = 8
 
 
+@functools.lru_cache(maxsize=None)
 def setup(theta_a, theta_d, shift):
+    """The evaluated lattice: (fluid, wall, dx); cached, both measurements read θ_a = θ_D."""
     from pysph.base.kernels import WendlandQuintic
     from pysph.sph.equation import Group
 
