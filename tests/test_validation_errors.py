@@ -50,6 +50,8 @@ def two_phases():
           wetting_width=0.0), "'wetting_width'"),
     (dict(sigma={('a', 'b'): 1.0}, walls=['w'], contact_angle={'w': 30.0},
           wetting_width=0.03), r"'wetting_width' must satisfy 0.0 < wetting_width <= 0.02"),
+    (dict(sigma={('a', 'b'): 1.0}, walls=['w'], contact_angle={'w': 30.0},
+          wall_color_model='mirror'), "'wall_color_model' must be one of"),
     (dict(pressure_gradient=(0, 1)), 'pressure_gradient'),
 ])
 def test_scheme_parameters(kw, pattern):

@@ -262,3 +262,97 @@ class WallPressureColorWeighted(Equation):
             cbar = d_pwl[d_idx] / (d_pwl[d_idx] + d_pwg[d_idx])
             d_p[d_idx] += ((d_color[d_idx] - cbar) *
                            (d_ppl[d_idx] / d_pwl[d_idx] - d_ppg[d_idx] / d_pwg[d_idx]))
+
+
+
+class InterfaceDistance(Equation):
+    r"""**Signed distance from a particle to the colour interface along its normal**
+
+    With the neighbours' positions projected on the particle's normal,
+    :math:`p_b = \hat{\mathbf{n}}_a\cdot(\mathbf{r}_b - \mathbf{r}_a)` (increasing
+    into the colour-1 phase), the interface lies between the colour-0 front and the
+    colour-1 front; half-way between them,
+
+    .. math::
+
+        \phi_a = -\tfrac12\,\Big(\max_{b:\,c_b < \frac12} p_b +
+        \min_{b:\,c_b > \frac12} p_b\Big),
+
+    over the neighbours within ``lateral`` of the normal line through the particle
+    (so that the interface's curvature bends the fronts by less than
+    lateral²/2R). Signed positive in the colour-1 phase; ``phiw`` is 1 where both
+    fronts were found, else 0.
+
+    Properties: ``d_phi``, ``d_phiw``, ``d_pgx``, ``d_plx``, ``d_nhx, d_nhy, d_nhz``,
+    ``s_color``.
+    """
+
+    def __init__(self, dest, sources, lateral):
+        self.lat2 = lateral * lateral
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_pgx, d_plx):
+        d_pgx[d_idx] = -1e10
+        d_plx[d_idx] = 1e10
+
+    def loop(self, d_idx, d_pgx, d_plx, d_nhx, d_nhy, d_nhz, s_idx, s_color, XIJ, R2IJ):
+        p = -(d_nhx[d_idx] * XIJ[0] + d_nhy[d_idx] * XIJ[1] + d_nhz[d_idx] * XIJ[2])
+        if R2IJ - p * p < self.lat2:
+            if s_color[s_idx] > 0.5:
+                if p < d_plx[d_idx]:
+                    d_plx[d_idx] = p
+            else:
+                if p > d_pgx[d_idx]:
+                    d_pgx[d_idx] = p
+
+    def post_loop(self, d_idx, d_phi, d_phiw, d_pgx, d_plx):
+        d_phi[d_idx] = 0.0
+        d_phiw[d_idx] = 0.0
+        if d_pgx[d_idx] > -1e9 and d_plx[d_idx] < 1e9:
+            d_phi[d_idx] = -0.5 * (d_pgx[d_idx] + d_plx[d_idx])
+            d_phiw[d_idx] = 1.0
+
+class WallColorSignedDistance(Equation):
+    r"""**Colour of a wetting wall's dummy particles from the continued interface's distance**
+
+    .. math::
+
+        s_w = \frac{\sum_f w_f [\hat{\mathbf{n}}_f\cdot(\mathbf{r}_w - \mathbf{r}_f)
+        + \phi_f] W_{wf}}{\sum_f w_f W_{wf}}, \qquad
+        c_w = \min(1, \max(0, \tfrac12 + s_w/\Delta x)),
+
+    Shepard colour where no interface particle is in the support.
+
+    Properties: ``d_color``, ``d_cww``, ``d_csd``, ``d_csw``, ``s_color``, ``s_phi``,
+    ``s_phiw``, ``s_nhx, s_nhy, s_nhz``.
+    """
+
+    def __init__(self, dest, sources, dx):
+        self.dx = dx
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_color, d_cww, d_csd, d_csw):
+        d_color[d_idx] = 0.0
+        d_cww[d_idx] = 0.0
+        d_csd[d_idx] = 0.0
+        d_csw[d_idx] = 0.0
+
+    def loop(self, d_idx, d_color, d_cww, d_csd, d_csw, s_idx, s_color, s_phi, s_phiw,
+             s_nhx, s_nhy, s_nhz, WIJ, XIJ):
+        d_color[d_idx] += s_color[s_idx] * WIJ
+        d_cww[d_idx] += WIJ
+        if s_phiw[s_idx] > 0.5:
+            d_csd[d_idx] += (s_nhx[s_idx] * XIJ[0] + s_nhy[s_idx] * XIJ[1] +
+                             s_nhz[s_idx] * XIJ[2] + s_phi[s_idx]) * WIJ
+            d_csw[d_idx] += WIJ
+
+    def post_loop(self, d_idx, d_color, d_cww, d_csd, d_csw):
+        if d_csw[d_idx] > 1e-12:
+            c = 0.5 + d_csd[d_idx] / d_csw[d_idx] / self.dx
+            if c < 0.0:
+                c = 0.0
+            if c > 1.0:
+                c = 1.0
+            d_color[d_idx] = c
+        elif d_cww[d_idx] > 1e-12:
+            d_color[d_idx] /= d_cww[d_idx]

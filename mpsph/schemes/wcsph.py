@@ -47,7 +47,8 @@ from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
 from mpsph.equations.walls import WallExtrapolationAdami
-from mpsph.equations.wetting import (ContactAngleNormal, WallColorExtrapolation,
+from mpsph.equations.wetting import (ContactAngleNormal, InterfaceDistance,
+                                     WallColorExtrapolation, WallColorSignedDistance,
                                      WallPressureColorWeighted)
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
@@ -73,6 +74,10 @@ WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
 # ... and, with wall_color, a colour and a normal of their own
 WALL_COLOR_PROPS = (['color'] + INTERFACE_PROPS + WETTING_PROPS +
                     ['ppl', 'pwl', 'ppg', 'pwg'])    # the pressure split by phase
+WALL_COLOR_MODELS = ('extension', 'distance')
+# ... the 'distance' model's interface distance (fluids) and signed-distance sums (walls)
+DISTANCE_PROPS = ['phi', 'phiw', 'pgx', 'plx']
+DISTANCE_WALL_PROPS = ['csd', 'csw']
 # time-step limits of optional terms: (the term, the option that switches it off), so
 # that a run says when one of them sets the step
 OPTIONAL_LIMITS = {'viscous_transpose': ('(∇u)ᵀ·∇μ term', '--no-viscous-transpose'),
@@ -152,6 +157,16 @@ class ThetaWCSPHScheme(Scheme):
         (:class:`mpsph.equations.wetting.WallColorExtrapolation`,
         :class:`~mpsph.equations.wetting.WallPressureColorWeighted`; default
         on). Off: those sums stop at the wall.
+    wall_color_model : str
+        How the wetting walls get their colour: ``'extension'``, each fluid
+        neighbour's colour carried along its (turned) gradient
+        (:class:`~mpsph.equations.wetting.WallColorExtrapolation`), or
+        ``'distance'``, a ramp of the wall particle's signed distance to the
+        interface continued at θ_D
+        (:class:`~mpsph.equations.wetting.WallColorSignedDistance`, the fluid's
+        distance to its interface from
+        :class:`~mpsph.equations.wetting.InterfaceDistance` in the force pass);
+        needs ``dx``.
     normal_smoothing : bool
         Unit normals from the kernel-averaged colour-gradient vectors
         (:class:`mpsph.equations.interface.NormalSmoothing`, after Olejnik &
@@ -230,7 +245,8 @@ class ThetaWCSPHScheme(Scheme):
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
-                 wetting_width=None, wall_color=True, normal_smoothing=False,
+                 wetting_width=None, wall_color=True, wall_color_model='extension',
+                 normal_smoothing=False,
                  curvature_smoothing=False,
                  viscous_transpose=False, bulk_viscosity=0.0, thermal=None, tf=1.0,
                  pfreq=None):
@@ -254,6 +270,7 @@ class ThetaWCSPHScheme(Scheme):
         self.contact_angle = dict(contact_angle or {})
         self.wetting_width = wetting_width
         self.wall_color = wall_color
+        self.wall_color_model = wall_color_model
         self.normal_smoothing = normal_smoothing
         self.curvature_smoothing = curvature_smoothing
         self.viscous_transpose = viscous_transpose
@@ -344,6 +361,11 @@ class ThetaWCSPHScheme(Scheme):
         if self.contact_angle and self.interface is None:
             raise ParameterError(
                 "mpsph: contact_angle needs surface tension (a sigma > 0 interface)")
+        check_choice('wall_color_model', self.wall_color_model, WALL_COLOR_MODELS)
+        if (self.contact_angle and self.wall_color and self.wall_color_model == 'distance'
+                and self.dx is None):
+            raise ParameterError("mpsph: wall_color_model 'distance' needs the particle "
+                                 "spacing 'dx'")
         if self.wetting_width is not None and self.dx is not None:
             check_range('wetting_width', self.wetting_width, lo=0.0,
                         hi=self.max_blending_width(), lo_open=True)
@@ -461,6 +483,11 @@ class ThetaWCSPHScheme(Scheme):
                            default=None,
                            help='Wetting walls without a colour of their own: the colour '
                                 'gradient and curvature sums stop at the wall.')
+        group.add_argument('--wall-color-model', choices=WALL_COLOR_MODELS,
+                           dest='wall_color_model', default=None,
+                           help='How a wetting wall gets its colour: the fluid colour '
+                                'extended along n (extension) or the distance to the '
+                                'interface continued at theta_D (distance).')
         group.add_argument('--normal-smoothing', action=argparse.BooleanOptionalAction,
                            dest='normal_smoothing', default=None,
                            help='Unit normals from the kernel-averaged colour-gradient '
@@ -471,7 +498,8 @@ class ThetaWCSPHScheme(Scheme):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
-                  'normal_epsilon', 'csf_density_scaling', 'wall_color', 'normal_smoothing',
+                  'normal_epsilon', 'csf_density_scaling', 'wall_color', 'wall_color_model',
+                  'normal_smoothing',
                   'curvature_smoothing', 'viscous_transpose', 'bulk_viscosity'):
             v = getattr(options, k, None)
             if v is not None:
@@ -556,6 +584,8 @@ class ThetaWCSPHScheme(Scheme):
                 props.append('divu')
             if self.contact_angle and name in self.interface[:2]:
                 props += WETTING_PROPS
+                if self.wall_color and self.wall_color_model == 'distance':
+                    props += DISTANCE_PROPS
             if self.thermal is not None:
                 props += THERMAL_FLUID_PROPS
             return props
@@ -563,6 +593,8 @@ class ThetaWCSPHScheme(Scheme):
             return WALL_PROPS + THERMAL_WALL_PROPS
         if name in self.contact_angle:
             extra = WALL_COLOR_PROPS if self.wall_color else []
+            if self.wall_color and self.wall_color_model == 'distance':
+                extra = extra + DISTANCE_WALL_PROPS
             return WALL_PROPS + WETTING_WALL_PROPS + extra
         return list(WALL_PROPS)
 
@@ -641,9 +673,12 @@ class ThetaWCSPHScheme(Scheme):
         groups = []
         if color_walls:
             # 0. the wetting walls' colour (the fluid's colour changes only by motion)
-            groups.append(Group(equations=[
-                WallColorExtrapolation(dest=w, sources=st_phases) for w in color_walls],
-                real=False, name='wall_color'))
+            if self.wall_color_model == 'distance':
+                eqs = [WallColorSignedDistance(dest=w, sources=st_phases, dx=self.dx)
+                       for w in color_walls]
+            else:
+                eqs = [WallColorExtrapolation(dest=w, sources=st_phases) for w in color_walls]
+            groups.append(Group(equations=eqs, real=False, name='wall_color'))
 
         # 1. density, EOS, colour gradient and unit normal
         g1 = []
@@ -744,6 +779,10 @@ class ThetaWCSPHScheme(Scheme):
                                                     sources=st_phases + color_walls,
                                                     dim=self.dim))
                 g3.append(InterfaceLength(dest=name, sources=None))
+                if color_walls and self.wall_color_model == 'distance':
+                    # for the next evaluation's wall colour, from the final n̂
+                    g3.append(InterfaceDistance(dest=name, sources=st_phases,
+                                                lateral=1.5 * self.dx))
                 a, b, s = st
                 if self.csf_density_scaling:
                     rho_mean = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)

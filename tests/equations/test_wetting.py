@@ -237,3 +237,58 @@ def test_wall_pressure_takes_each_phase_s_pressure_on_its_side_of_the_wall_colou
                        atol=1e-12)
     assert np.allclose(wall.p[~mixed], p_adami[~mixed], atol=1e-12)
     assert np.abs(wall.p - p_adami).max() > 0.1
+
+
+def sharp_inclined_interface(theta_deg, shift):
+    """Fluid above a wall carrying a step colour, 1 on one side of a straight line that
+    meets the wall at θ (through the colour-1 side) at x = shift; the fluid's n̂ the
+    line's own and N = 1 within 2.5 Δx of it. Returns (fluid, wall, exact signed
+    distance of the fluid and of the wall particles, dx)."""
+    x, y, fluid, dx = wall_lattice()
+    t = np.radians(theta_deg)
+    n = np.array([np.sin(t), -np.cos(t)])       # into colour 1, at θ from the wall
+    s = (x - shift) * n[0] + y * n[1]
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=(s[fluid] > 0).astype(float))
+    for p in ('phi', 'phiw', 'pgx', 'plx'):
+        pa.add_property(p)
+    near = np.abs(s[fluid]) < 2.5 * dx
+    pa.nhx[:], pa.nhy[:], pa.nflag[:] = n[0] * near, n[1] * near, near
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    for p in ('color', 'cww', 'csd', 'csw'):
+        wall.add_property(p)
+    return pa, wall, s[fluid], s[~fluid], dx
+
+
+@pytest.mark.parametrize('theta', [30.0, 90.0, 150.0])
+def test_interface_distance_and_wall_colour_of_a_sharp_interface(theta):
+    """A step colour: the half-way point between the two phases' fronts along n̂ is the
+    interface to a fraction of Δx (the lattice's staircase: errors of either sign), and
+    the wall's colour then puts its c = 1/2 line on the interface continued at θ."""
+    from mpsph.equations.wetting import InterfaceDistance, WallColorSignedDistance
+    errs, cross = [], []
+    for k in range(4):
+        # sub-spacing offsets of the line, none through a particle
+        pa, wall, s, sw, dx = sharp_inclined_interface(theta, (k + 0.5) * dx_of_lattice() / 4)
+        groups = [Group(equations=[InterfaceDistance(dest='fluid', sources=['fluid'],
+                                                     lateral=1.5 * dx)]),
+                  Group(equations=[WallColorSignedDistance(dest='wall', sources=['fluid'],
+                                                           dx=dx)])]
+        evaluate([pa, wall], groups, WendlandQuintic(dim=2))
+        ok = (pa.nflag > 0.5) & (pa.phiw > 0.5) & (np.abs(pa.x) < 0.35)
+        assert ok.sum() > 30
+        errs.append((pa.phi[ok] - s[ok]) / dx)
+        first = np.isclose(wall.y, -0.5 * dx) & (np.abs(wall.x) < 0.35) & (wall.csw > 0)
+        ramp = first & (wall.color > 0) & (wall.color < 1)
+        assert ramp.sum() >= 1
+        # inside the ramp c = 1/2 + s_w/dx: the estimated distance against the exact one
+        cross.append((wall.color[ramp] - 0.5) - sw[ramp] / dx)
+        assert np.all((wall.color >= 0) & (wall.color <= 1))
+    e, c = np.concatenate(errs), np.concatenate(cross)
+    print(theta, np.abs(e).max(), e.mean(), np.sqrt(np.mean(e ** 2)), np.abs(c).max(), c.mean())
+    assert np.abs(e).max() < 0.5, np.abs(e).max()
+    assert abs(e.mean()) < 0.05 and np.sqrt(np.mean(e ** 2)) < 0.3, (e.mean(), e.std())
+    assert np.abs(c).max() < 0.5 and abs(c.mean()) < 0.1, c
+
+
+def dx_of_lattice():
+    return wall_lattice()[3]
