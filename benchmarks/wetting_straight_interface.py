@@ -15,10 +15,11 @@ Averaged over eight sub-spacing offsets of the line (the lattice staircase avera
    dummy layers against the interface continued into the wall at θ_a = θ_D, in Δx
    (positive: towards the colour-1 side).
 
-Prints both and writes ``wetting_straight_interface.json`` and ``.png`` to ``--out``
-(default ``docs/benchmarks/sessile_drop``)::
+For the scheme's ``wall_color_model`` given by ``--model`` (``distance``, the default,
+or ``extension``). Prints both and writes ``wetting_straight_interface_{model}.json`` and
+``.png`` to ``--out`` (default ``docs/benchmarks/sessile_drop``)::
 
-    python benchmarks/wetting_straight_interface.py
+    python benchmarks/wetting_straight_interface.py --model extension
 """
 import argparse
 import functools
@@ -34,15 +35,17 @@ OFFSETS = 8
 
 
 @functools.lru_cache(maxsize=None)
-def setup(theta_a, theta_d, shift):
+def setup(theta_a, theta_d, shift, model):
     """The evaluated lattice: (fluid, wall, dx); cached, both measurements read θ_a = θ_D."""
     from pysph.base.kernels import WendlandQuintic
     from pysph.sph.equation import Group
 
     from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
                                            CurvatureSmoothing, UnitNormalThreshold)
-    from mpsph.equations.wetting import ContactAngleNormal, WallColorExtrapolation
-    from mpsph.schemes.wcsph import INTERFACE_PROPS, WETTING_PROPS
+    from mpsph.equations.wetting import (ContactAngleNormal, InterfaceDistance,
+                                         WallColorExtrapolation, WallColorSignedDistance)
+    from mpsph.schemes.wcsph import (DISTANCE_PROPS, DISTANCE_WALL_PROPS, INTERFACE_PROPS,
+                                     WETTING_PROPS)
     from tests.equations.test_wetting import HDX, wall_array, wall_lattice
     from tests.helpers import evaluate, fluid_array
 
@@ -50,16 +53,25 @@ def setup(theta_a, theta_d, shift):
     t = np.radians(theta_a)
     s = (x - shift) * np.sin(t) - y * np.cos(t)
     pa = fluid_array('fluid', x[fluid], y[fluid], dx, color=(s[fluid] > 0).astype(float))
-    for p in WETTING_PROPS:
+    for p in WETTING_PROPS + DISTANCE_PROPS:
         pa.add_property(p)
     wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
-    for p in ['color', 'theta'] + INTERFACE_PROPS + WETTING_PROPS:
+    for p in ['color', 'theta'] + INTERFACE_PROPS + WETTING_PROPS + DISTANCE_WALL_PROPS:
         wall.add_property(p)
     wall.theta[:] = 1.0 / dx ** 2
     width = (2 * HDX - 0.5) * dx
     both = ['fluid', 'wall']
-    groups = [
-        Group(equations=[WallColorExtrapolation(dest='wall', sources=['fluid'])], real=False),
+    if model == 'distance':
+        # as the scheme: the fluid's distance after its normals, the wall colour first
+        colour = [Group(equations=[WallColorSignedDistance(dest='wall', sources=['fluid'],
+                                                           dx=dx)], real=False)]
+        last = [Group(equations=[InterfaceDistance(dest='fluid', sources=['fluid'],
+                                                   lateral=1.5 * dx)])]
+    else:
+        colour = [Group(equations=[WallColorExtrapolation(dest='wall', sources=['fluid'])],
+                        real=False)]
+        last = []
+    groups = colour + [
         Group(equations=[
             ColorGradientNumberDensity(dest='fluid', sources=both, dim=2),
             UnitNormalThreshold(dest='fluid', sources=None, epsilon=0.02),
@@ -69,28 +81,28 @@ def setup(theta_a, theta_d, shift):
             ContactAngleNormal(dest='wall', sources=['wall'], theta=theta_d, width=width)],
             real=False),
         Group(equations=[CurvatureRenormalized(dest='fluid', sources=both, dim=2)]),
-        Group(equations=[CurvatureSmoothing(dest='fluid', sources=['fluid'])])]
+        Group(equations=[CurvatureSmoothing(dest='fluid', sources=['fluid'])])] + last
     for _ in range(3):
         evaluate([pa, wall], groups, WendlandQuintic(dim=2))
     return pa, wall, dx
 
 
-def csf_force(theta_a, theta_d):
+def csf_force(theta_a, theta_d, model):
     fs = []
     for k in range(OFFSETS):
         shift = k / OFFSETS / N
-        pa, _, dx = setup(theta_a, theta_d, shift)
+        pa, _, dx = setup(theta_a, theta_d, shift, model)
         sel = (pa.nflag > 0.5) & (np.hypot(pa.x - shift, pa.y) < 8 * dx)
         w = dx * dx * pa.ksm[sel] * pa.nmag[sel]
         fs.append([np.sum(w * pa.nhx[sel]), np.sum(w * pa.nhy[sel])])
     return np.mean(fs, axis=0)
 
 
-def wall_colour_offset(theta):
+def wall_colour_offset(theta, model):
     out = []
     for k in range(OFFSETS):
         shift = k / OFFSETS / N
-        _, wall, dx = setup(theta, theta, shift)
+        _, wall, dx = setup(theta, theta, shift, model)
         row = []
         for depth in (0.5, 1.5):
             yl = -depth * dx
@@ -108,12 +120,15 @@ def wall_colour_offset(theta):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--out', default=os.path.join(ROOT, 'docs', 'benchmarks', 'sessile_drop'))
+    ap.add_argument('--model', choices=('extension', 'distance'), default='distance',
+                    help="the scheme's wall_color_model (default distance)")
     args = ap.parse_args(argv)
+    model = args.model
     sys.path.insert(0, ROOT)
     report = {'force': [], 'wall_colour': []}
     print('1. CSF force of the turned normals within 8 dx of the contact line (sigma = 1)')
     for ta, td in ((150, 150), (145, 150), (140, 150), (50, 50), (52, 50), (90, 120)):
-        f = csf_force(ta, td)
+        f = csf_force(ta, td, model)
         a, d = np.radians(ta), np.radians(td)
         ref = float(np.hypot(np.cos(d) - np.cos(a), np.sin(d) - np.sin(a)))
         mag = float(np.hypot(*f))
@@ -124,11 +139,11 @@ def main(argv=None):
     print('2. wall colour c = 0.5 minus the interface continued at theta (dx, + towards c = 1)')
     thetas = (30, 50, 90, 120, 150)
     for th in thetas:
-        o = wall_colour_offset(th)
+        o = wall_colour_offset(th, model)
         report['wall_colour'].append({'theta': th, 'layer1': float(o[0]), 'layer2': float(o[1])})
         print(f'   theta {th:3d}: first layer {o[0]:+.2f}, second layer {o[1]:+.2f}', flush=True)
     os.makedirs(args.out, exist_ok=True)
-    with open(os.path.join(args.out, 'wetting_straight_interface.json'), 'w') as f:
+    with open(os.path.join(args.out, f'wetting_straight_interface_{model}.json'), 'w') as f:
         json.dump(report, f, indent=1)
     from mpsph.case import subplots
     fig, ax = subplots(1, 1, figsize=(5, 3.5))
@@ -140,7 +155,7 @@ def main(argv=None):
     ax.set_ylabel('wall c = 0.5 − continued interface [Δx]')
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(args.out, 'wetting_straight_interface.png'), dpi=110)
+    fig.savefig(os.path.join(args.out, f'wetting_straight_interface_{model}.png'), dpi=110)
 
 
 if __name__ == '__main__':

@@ -159,6 +159,10 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
+# parameters that name a model choice added after rows of the case were run: a row whose
+# results lack one was run with the previous model (marked † in the report)
+MODEL_PARAMETERS = {'sessile_drop': ('wall_color_model',),
+                    'droplet_in_airflow': ('wall_color_model',)}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
 
@@ -263,6 +267,9 @@ def write_report(table, outdir):
     for case in dict.fromkeys(r['case'] for r in table):
         rows = [r for r in table if r['case'] == case]
         keys = PLAN[case][2]
+        # rows run before a model parameter of the case existed are marked
+        newer = set(MODEL_PARAMETERS.get(case, ()))
+        older = set()
         lines += [f'## {case}', '',
                   '| variant | nx | particles | steps | ms/step | µs/particle-step | '
                   + ' | '.join(keys) + ' | order |',
@@ -281,11 +288,18 @@ def write_report(table, outdir):
             errs = ' | '.join(cell(res, k) for k in keys)
             od = r.get('order')
             ods = ', '.join(f'{k}: {v:.2f}' for k, v in od.items() if v is not None) if od else ''
-            lines.append(f"| {r['variant']} | {r['nx']} | {n} | {res['steps']} | "
+            lacks = newer - set(res.get('parameters', {}))
+            older |= lacks
+            mark = ' †' if lacks else ''
+            lines.append(f"| {r['variant']}{mark} | {r['nx']} | {n} | {res['steps']} | "
                          f"{1e3 * tps:.2f} | {1e6 * tps / max(n, 1):.2f} | {errs} | {ods} |")
         if any('*' in ln for ln in lines[-len(rows):]):
             lines += ['', '*Italics*: the metric itself, where the variant has no reference '
                       'to take an error against (compare across the resolutions).']
+        if older:
+            lines += ['', f"†: run before the parameter(s) {', '.join(sorted(older))} existed "
+                      '(the previous model; see docs/benchmarks); "order" across † and '
+                      'unmarked rows compares two models.']
         lines.append('')
     with open(os.path.join(outdir, 'README.md'), 'w') as f:
         f.write('\n'.join(lines) + '\n')

@@ -321,7 +321,25 @@ class WallColorSignedDistance(Equation):
         + \phi_f] W_{wf}}{\sum_f w_f W_{wf}}, \qquad
         c_w = \min(1, \max(0, \tfrac12 + s_w/\Delta x)),
 
-    Shepard colour where no interface particle is in the support.
+    with :math:`w_f = 1` for a fluid particle that has a distance :math:`\phi_f` to its
+    interface (signed, positive in colour 1; :class:`InterfaceDistance`, ``phiw`` = 1)
+    and 0 otherwise, :math:`\hat{\mathbf{n}}_f` the normal :class:`ContactAngleNormal`
+    turned (previous evaluation): near the wall each interface particle's tangent line
+    is at θ_D, so :math:`s_w` is the distance to the interface continued into the wall
+    at θ_D, whatever the step colour's Shepard average there. The Shepard colour where
+    no interface particle is in the support.
+
+    Why not :class:`WallColorExtrapolation`: its first-order extension holds for a
+    linear colour field, and on the particles' step colour its c = 1/2 line lies
+    1.2 Δx off the continued line at 30° and 150°, towards the mirror image; measured on
+    the sessile drop at R0/Δx = 10 (``docs/benchmarks``, "The wall colour from a
+    distance"): 31.6° / 51.2° / 90.5° / 150.9° for θ_D = 30 / 50 / 90 / 150° against
+    32.5° / 52.0° / 90.0° / 144.3° with the extension.
+
+    Parameters
+    ----------
+    dx : float
+        The particle spacing Δx (the ramp's width), > 0.
 
     Properties: ``d_color``, ``d_cww``, ``d_csd``, ``d_csw``, ``s_color``, ``s_phi``,
     ``s_phiw``, ``s_nhx, s_nhy, s_nhz``.

@@ -165,8 +165,8 @@ class ThetaWCSPHScheme(Scheme):
         interface continued at θ_D
         (:class:`~mpsph.equations.wetting.WallColorSignedDistance`, the fluid's
         distance to its interface from
-        :class:`~mpsph.equations.wetting.InterfaceDistance` in the force pass);
-        needs ``dx``.
+        :class:`~mpsph.equations.wetting.InterfaceDistance` in the force pass;
+        default; needs ``dx``).
     normal_smoothing : bool
         Unit normals from the kernel-averaged colour-gradient vectors
         (:class:`mpsph.equations.interface.NormalSmoothing`, after Olejnik &
@@ -245,7 +245,7 @@ class ThetaWCSPHScheme(Scheme):
                  p_b=0.0, kernel='WendlandQuintic', hdx=1.5, dt_factor=1.0,
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
-                 wetting_width=None, wall_color=True, wall_color_model='extension',
+                 wetting_width=None, wall_color=True, wall_color_model='distance',
                  normal_smoothing=False,
                  curvature_smoothing=False,
                  viscous_transpose=False, bulk_viscosity=0.0, thermal=None, tf=1.0,
@@ -487,7 +487,7 @@ class ThetaWCSPHScheme(Scheme):
                            dest='wall_color_model', default=None,
                            help='How a wetting wall gets its colour: the fluid colour '
                                 'extended along n (extension) or the distance to the '
-                                'interface continued at theta_D (distance).')
+                                'interface continued at theta_D (distance, default).')
         group.add_argument('--normal-smoothing', action=argparse.BooleanOptionalAction,
                            dest='normal_smoothing', default=None,
                            help='Unit normals from the kernel-averaged colour-gradient '

@@ -127,10 +127,11 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10, started from the
     half-disc (90°: the drop spreads) and from a 30° cap of the same area (it recedes,
     overshoots and comes back). Measured (the case's defaults: density-weighted pressure,
-    wall colour along θ_D, smoothed curvature; to t = 20): 52.0° from 90° (height
-    +2.1 %), 49.9° from 30° (+0.0 %): where the contact line stops depends on the way
-    there by 0.4 Δx per side (2°) at this resolution. The bounds asserted are those with
-    margin."""
+    the wall colour from the distance to the interface continued at θ_D, smoothed
+    curvature; to t = 20): 51.2° from 90° (height +1.3 %), 49.8° from 30° (−0.1 %); with
+    the stop-18 wall colour (extension) 52.0° (+2.1 %) and 49.9° (+0.0 %): where the
+    contact line stops depends on the way there by a fraction of Δx per side at this
+    resolution. The bounds asserted are those with margin."""
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path / 'from90')
     m = res['metrics']
     assert res['parameters']['curvature_smoothing']
