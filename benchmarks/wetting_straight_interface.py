@@ -64,7 +64,7 @@ def setup(theta_a, theta_d, shift, model):
     if model == 'distance':
         # as the scheme: the fluid's distance after its normals, the wall colour first
         colour = [Group(equations=[WallColorSignedDistance(dest='wall', sources=['fluid'],
-                                                           dx=dx)], real=False)]
+                                                           width=2 * dx)], real=False)]
         last = [Group(equations=[InterfaceDistance(dest='fluid', sources=['fluid'],
                                                    lateral=1.5 * dx)])]
     else:

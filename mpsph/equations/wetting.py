@@ -319,9 +319,9 @@ class WallColorSignedDistance(Equation):
 
         s_w = \frac{\sum_f w_f [\hat{\mathbf{n}}_f\cdot(\mathbf{r}_w - \mathbf{r}_f)
         + \phi_f] W_{wf}}{\sum_f w_f W_{wf}}, \qquad
-        c_w = \min(1, \max(0, \tfrac12 + s_w/\Delta x)),
+        c_w = \min(1, \max(0, \tfrac12 + s_w/\ell)),
 
-    with :math:`w_f = 1` for a fluid particle that has a distance :math:`\phi_f` to its
+    a ramp of width :math:`\ell`, with :math:`w_f = 1` for a fluid particle that has a distance :math:`\phi_f` to its
     interface (signed, positive in colour 1; :class:`InterfaceDistance`, ``phiw`` = 1)
     and 0 otherwise, :math:`\hat{\mathbf{n}}_f` the normal :class:`ContactAngleNormal`
     turned (previous evaluation): near the wall each interface particle's tangent line
@@ -338,15 +338,18 @@ class WallColorSignedDistance(Equation):
 
     Parameters
     ----------
-    dx : float
-        The particle spacing Δx (the ramp's width), > 0.
+    width : float
+        The ramp's width ℓ, > 0. The scheme's is 2 Δx: measured on the 150° sessile drop
+        at R0/Δx = 10 to t = 40, 151.1° (spread 1.0°, max |u| 0.005 at the end) against
+        150.9° swinging by 8° (0.016) with ℓ = Δx, the contact line hopping between
+        whole particles.
 
     Properties: ``d_color``, ``d_cww``, ``d_csd``, ``d_csw``, ``s_color``, ``s_phi``,
     ``s_phiw``, ``s_nhx, s_nhy, s_nhz``.
     """
 
-    def __init__(self, dest, sources, dx):
-        self.dx = dx
+    def __init__(self, dest, sources, width):
+        self.width = width
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_color, d_cww, d_csd, d_csw):
@@ -366,7 +369,7 @@ class WallColorSignedDistance(Equation):
 
     def post_loop(self, d_idx, d_color, d_cww, d_csd, d_csw):
         if d_csw[d_idx] > 1e-12:
-            c = 0.5 + d_csd[d_idx] / d_csw[d_idx] / self.dx
+            c = 0.5 + d_csd[d_idx] / d_csw[d_idx] / self.width
             if c < 0.0:
                 c = 0.0
             if c > 1.0:

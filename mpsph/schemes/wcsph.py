@@ -161,8 +161,8 @@ class ThetaWCSPHScheme(Scheme):
         How the wetting walls get their colour: ``'extension'``, each fluid
         neighbour's colour carried along its (turned) gradient
         (:class:`~mpsph.equations.wetting.WallColorExtrapolation`), or
-        ``'distance'``, a ramp of the wall particle's signed distance to the
-        interface continued at θ_D
+        ``'distance'``, a ramp 2Δx wide of the wall particle's signed distance
+        to the interface continued at θ_D
         (:class:`~mpsph.equations.wetting.WallColorSignedDistance`, the fluid's
         distance to its interface from
         :class:`~mpsph.equations.wetting.InterfaceDistance` in the force pass;
@@ -674,8 +674,8 @@ class ThetaWCSPHScheme(Scheme):
         if color_walls:
             # 0. the wetting walls' colour (the fluid's colour changes only by motion)
             if self.wall_color_model == 'distance':
-                eqs = [WallColorSignedDistance(dest=w, sources=st_phases, dx=self.dx)
-                       for w in color_walls]
+                eqs = [WallColorSignedDistance(dest=w, sources=st_phases,
+                                               width=2 * self.dx) for w in color_walls]
             else:
                 eqs = [WallColorExtrapolation(dest=w, sources=st_phases) for w in color_walls]
             groups.append(Group(equations=eqs, real=False, name='wall_color'))

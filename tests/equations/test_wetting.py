@@ -272,7 +272,7 @@ def test_interface_distance_and_wall_colour_of_a_sharp_interface(theta):
         groups = [Group(equations=[InterfaceDistance(dest='fluid', sources=['fluid'],
                                                      lateral=1.5 * dx)]),
                   Group(equations=[WallColorSignedDistance(dest='wall', sources=['fluid'],
-                                                           dx=dx)])]
+                                                           width=dx)])]
         evaluate([pa, wall], groups, WendlandQuintic(dim=2))
         ok = (pa.nflag > 0.5) & (pa.phiw > 0.5) & (np.abs(pa.x) < 0.35)
         assert ok.sum() > 30
