@@ -281,7 +281,16 @@ class InterfaceDistance(Equation):
     over the neighbours within ``lateral`` of the normal line through the particle
     (so that the interface's curvature bends the fronts by less than
     lateral²/2R). Signed positive in the colour-1 phase; ``phiw`` is 1 where both
-    fronts were found, else 0.
+    fronts were found, else 0. Tested on a sharp straight interface
+    (``tests/equations/test_wetting.py``): within 0.25 Δx at 30° (the lattice's
+    staircase), unbiased (mean < 0.05 Δx); half the smallest projection to an unlike
+    neighbour, tried first, is 0.5 Δx short on both sides.
+
+    Parameters
+    ----------
+    lateral : float
+        Largest distance of a neighbour from the particle's normal line, > 0 (the
+        scheme's: 1.5 Δx).
 
     Properties: ``d_phi``, ``d_phiw``, ``d_pgx``, ``d_plx``, ``d_nhx, d_nhy, d_nhz``,
     ``s_color``.
