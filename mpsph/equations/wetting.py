@@ -281,7 +281,8 @@ class InterfaceDistance(Equation):
     over the neighbours within ``lateral`` of the normal line through the particle
     (so that the interface's curvature bends the fronts by less than
     lateral²/2R). Signed positive in the colour-1 phase; ``phiw`` is 1 where both
-    fronts were found, else 0. Tested on a sharp straight interface
+    fronts were found (only particles with a normal, N_a = 1), else 0. Tested on a
+    sharp straight interface
     (``tests/equations/test_wetting.py``): within 0.25 Δx at 30° (the lattice's
     staircase), unbiased (mean < 0.05 Δx); half the smallest projection to an unlike
     neighbour, tried first, is 0.5 Δx short on both sides.
@@ -292,7 +293,8 @@ class InterfaceDistance(Equation):
         Largest distance of a neighbour from the particle's normal line, > 0 (the
         scheme's: 1.5 Δx).
 
-    Properties: ``d_phi``, ``d_phiw``, ``d_pgx``, ``d_plx``, ``d_nhx, d_nhy, d_nhz``,
+    Properties: ``d_phi``, ``d_phiw``, ``d_nflag``, ``d_pgx``, ``d_plx``,
+    ``d_nhx, d_nhy, d_nhz``,
     ``s_color``.
     """
 
@@ -304,9 +306,10 @@ class InterfaceDistance(Equation):
         d_pgx[d_idx] = -1e10
         d_plx[d_idx] = 1e10
 
-    def loop(self, d_idx, d_pgx, d_plx, d_nhx, d_nhy, d_nhz, s_idx, s_color, XIJ, R2IJ):
+    def loop(self, d_idx, d_nflag, d_pgx, d_plx, d_nhx, d_nhy, d_nhz, s_idx, s_color, XIJ,
+             R2IJ):
         p = -(d_nhx[d_idx] * XIJ[0] + d_nhy[d_idx] * XIJ[1] + d_nhz[d_idx] * XIJ[2])
-        if R2IJ - p * p < self.lat2:
+        if d_nflag[d_idx] > 0.5 and R2IJ - p * p < self.lat2:
             if s_color[s_idx] > 0.5:
                 if p < d_plx[d_idx]:
                     d_plx[d_idx] = p
