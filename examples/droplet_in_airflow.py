@@ -10,7 +10,9 @@ runs 150°) through the Olejnik & Pozorski contact-angle normal.
 
 No reference solution exists: the case reports its measurements over time (from the c =
 0.5 contour at every output, :mod:`mpsph.postprocess.wetting`): the shape sequence, the
-drop's centroid position and velocity ∫u dA/A, the advancing (downstream) and receding
+drop's centroid velocity u_c = ∫u dA/A and position x_c(0) + ∫u_c dt (the mean
+displacement: defined also once the drop is drawn into a film over the periodic channel,
+where a centroid of the positions is not), the advancing (downstream) and receding
 (upstream) contact-line positions and local contact angles, and whether the drop stays on
 the wall. What it must show is that the run is stable at that density ratio.
 
@@ -80,12 +82,16 @@ class DropletInAirflow(SessileDrop):
         return {'u': 4.0 * self.U * y * (self.H - y) / self.H ** 2}
 
     def evaluate(self, run, last):
-        from mpsph.postprocess.wetting import unwrap_periodic
+        from mpsph.postprocess.wetting import integrated_position
         p = run['parameters']
-        shapes = self.shape_series(p)
         hist = run['history']
         t = [r['t'] for r in hist]
-        xc = unwrap_periodic([r['xc'] for r in hist], p['width'])
+        # the liquid's mean displacement, ∫ u_c dt from its centroid at the start: the
+        # circular mean of the positions runs backwards once the drop is drawn into a
+        # film over much of the periodic channel (150°, nx 12, t = 2: 0.8 R0 against
+        # 3.3 R0 travelled at a positive u_c)
+        xc = integrated_position(t, [r['uc'] for r in hist], hist[0]['xc'])
+        shapes = self.shape_series(p, centre=lambda s: float(np.interp(s, t, xc)))
         metrics = {
             't': t, 'x_c': xc.tolist(), 'u_c': [r['uc'] for r in hist],
             'y_c': [r['yc'] for r in hist],

@@ -282,14 +282,15 @@ class SessileDrop(MpsphCase):
         xc = periodic_centroid(liquid.x[real], liquid.m[real] / liquid.rho[real], self.width)
         return {'xc': xc, 'yc': st['yc'], 'uc': st['uc'], 'area': st['area']}
 
-    def shape_series(self, p):
+    def shape_series(self, p, centre=None):
         """Contact angles, height and base at every output: a list of dicts with 't'.
 
         The particles are first shifted (periodically) to put the drop's centroid
         mid-box, and the positions shifted back after: a moving drop may cross the
         periodic boundary (the sessile drop stays centred, its shift is round-off).
-        Positions are unwrapped over time (the drop moves less than half the box
-        between outputs)."""
+        The centroid is ``centre(t)`` where given (the air-driven drop's mean
+        displacement), else the circular mean of the liquid's positions unwrapped over
+        time (the drop moves less than half the box between outputs)."""
         from mpsph.postprocess.interface import interface_lines
         from mpsph.postprocess.output import load_step, output_steps
         from mpsph.postprocess.wetting import (circle_fit_angle, contact_line_angles,
@@ -302,10 +303,13 @@ class SessileDrop(MpsphCase):
             arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
             liq = arrays[0]
             real = liq.tag == 0
-            xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
-            if prev is not None:
-                xc += L * round((prev - xc) / L)
-            prev = xc
+            if centre is not None:
+                xc = centre(float(data['solver_data']['t']))
+            else:
+                xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
+                if prev is not None:
+                    xc += L * round((prev - xc) / L)
+                prev = xc
             shift = xc - 0.5 * L
             for pa in arrays:
                 pa.x[:] = np.mod(pa.x - shift, L)

@@ -126,6 +126,23 @@ def periodic_centroid(x, weights, length, origin=0.0):
     return origin + (ang % (2 * np.pi)) * length / (2 * np.pi)
 
 
+def integrated_position(t, u, x0=0.0):
+    """``x0 + ∫ u dt`` over the samples ``t`` (trapezoidal rule): a phase's mean
+    displacement from its mean velocity u = Σ V u / Σ V.
+
+    The centroid of a phase is d/dt of that integral's argument, so for a compact drop
+    this is its (unwrapped) centroid; unlike the circular mean of the positions
+    (:func:`periodic_centroid`) it stays defined when the phase spreads over a large part
+    of a periodic box (a drop drawn into a film along the channel), where the circular
+    mean is no longer the centre of anything and can run backwards against u."""
+    t = np.asarray(t, dtype=float)
+    u = np.asarray(u, dtype=float)
+    if t.shape != u.shape or t.ndim != 1:
+        raise ValueError('mpsph: integrated_position needs t and u of one shape (1D)')
+    steps = 0.5 * (u[1:] + u[:-1]) * np.diff(t)
+    return x0 + np.concatenate([[0.0], np.cumsum(steps)])
+
+
 def unwrap_periodic(x, length):
     """Unwrap a time series of positions on a periodic line of period ``length``."""
     return np.unwrap(np.asarray(x, dtype=float) * 2 * np.pi / length) * length / (2 * np.pi)
