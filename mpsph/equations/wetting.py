@@ -344,9 +344,9 @@ class WallColorSignedDistance(Equation):
     Why not :class:`WallColorExtrapolation`: its first-order extension holds for a
     linear colour field, and on the particles' step colour its c = 1/2 line lies
     1.2 Δx off the continued line at 30° and 150°, towards the mirror image; measured on
-    the sessile drop at R0/Δx = 10 (``docs/benchmarks``, "The wall colour from a
-    distance"): 31.6° / 51.2° / 90.5° / 150.9° for θ_D = 30 / 50 / 90 / 150° against
-    32.5° / 52.0° / 90.0° / 144.3° with the extension.
+    the sessile drop at R0/Δx = 10 from the half-disc (``docs/benchmarks``, "The wall
+    colour from a distance"): 31.6° / 51.4° / 90.3° / 151.1° for θ_D = 30 / 50 / 90 /
+    150° against 32.5° / 52.0° / 90.0° / 144.3° with the extension.
 
     Parameters
     ----------
