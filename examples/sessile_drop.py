@@ -301,11 +301,11 @@ class SessileDrop(MpsphCase):
         for _, files in output_steps(self.output_files).items():
             data = load_step(files)
             arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
-            liq = arrays[0]
-            real = liq.tag == 0
             if centre is not None:
                 xc = centre(float(data['solver_data']['t']))
             else:
+                liq = arrays[0]
+                real = liq.tag == 0
                 xc = periodic_centroid(liq.x[real], liq.m[real] / liq.rho[real], L)
                 if prev is not None:
                     xc += L * round((prev - xc) / L)

@@ -308,14 +308,16 @@ class InterfaceDistance(Equation):
 
     def loop(self, d_idx, d_nflag, d_pgx, d_plx, d_nhx, d_nhy, d_nhz, s_idx, s_color, XIJ,
              R2IJ):
-        p = -(d_nhx[d_idx] * XIJ[0] + d_nhy[d_idx] * XIJ[1] + d_nhz[d_idx] * XIJ[2])
-        if d_nflag[d_idx] > 0.5 and R2IJ - p * p < self.lat2:
-            if s_color[s_idx] > 0.5:
-                if p < d_plx[d_idx]:
-                    d_plx[d_idx] = p
-            else:
-                if p > d_pgx[d_idx]:
-                    d_pgx[d_idx] = p
+        # the bulk (no normal) skips the projection: most pairs of the force pass
+        if d_nflag[d_idx] > 0.5:
+            p = -(d_nhx[d_idx] * XIJ[0] + d_nhy[d_idx] * XIJ[1] + d_nhz[d_idx] * XIJ[2])
+            if R2IJ - p * p < self.lat2:
+                if s_color[s_idx] > 0.5:
+                    if p < d_plx[d_idx]:
+                        d_plx[d_idx] = p
+                else:
+                    if p > d_pgx[d_idx]:
+                        d_pgx[d_idx] = p
 
     def post_loop(self, d_idx, d_phi, d_phiw, d_pgx, d_plx):
         d_phi[d_idx] = 0.0

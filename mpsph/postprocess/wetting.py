@@ -142,7 +142,3 @@ def integrated_position(t, u, x0=0.0):
     steps = 0.5 * (u[1:] + u[:-1]) * np.diff(t)
     return x0 + np.concatenate([[0.0], np.cumsum(steps)])
 
-
-def unwrap_periodic(x, length):
-    """Unwrap a time series of positions on a periodic line of period ``length``."""
-    return np.unwrap(np.asarray(x, dtype=float) * 2 * np.pi / length) * length / (2 * np.pi)

@@ -53,15 +53,12 @@ def test_local_angles_of_straight_tilted_contact_lines():
     assert (loc['x_left'], loc['x_right']) == pytest.approx((1.0, 3.0), abs=1e-10)
 
 
-
-
 def test_integrated_position_follows_a_film_that_wraps_the_periodic_box():
     """A film of particles stretching along a box of length 8 (tail at rest at x = 3,
     front at 4 + 4t): the mean displacement from the integrated mean velocity is exact,
     while the circular centroid of the wrapped positions is lost once the film is longer
     than the box (the air-driven drop at 150°)."""
-    from mpsph.postprocess.wetting import (integrated_position, periodic_centroid,
-                                           unwrap_periodic)
+    from mpsph.postprocess.wetting import integrated_position, periodic_centroid
     L, t = 8.0, np.linspace(0.0, 2.0, 201)
     s = np.linspace(0.0, 1.0, 400)
     circular, uc = [], []
@@ -72,7 +69,7 @@ def test_integrated_position_follows_a_film_that_wraps_the_periodic_box():
     exact = 3.5 + 2.0 * t
     xi = integrated_position(t, uc, exact[0])
     assert np.max(np.abs(xi - exact)) < 1e-9
-    xc = unwrap_periodic(circular, L)
+    xc = np.unwrap(np.asarray(circular) * 2 * np.pi / L) * L / (2 * np.pi)
     assert abs(xc[100] - exact[100]) < 1e-9      # length 5 < L: the same
     assert abs(xc[-1] - exact[-1]) > 1.0         # length 9 > L: the circular mean is off
     with pytest.raises(ValueError):
