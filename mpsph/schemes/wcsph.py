@@ -147,9 +147,11 @@ class ThetaWCSPHScheme(Scheme):
         phase of the σ interface: the wall's contact angle
         (:class:`mpsph.equations.wetting.ContactAngleNormal`). Walls not listed
         get no correction (the interface meets them at whatever angle the
-        flow gives). A wetting wall's array needs its surface normal and the
-        depth of each particle below the surface (``make_wall_array(normal=,
-        depth=)``).
+        flow gives). Walls of different angles each turn the normals of the
+        fluid in their own kernel support (one pass per angle); where two of
+        them meet (a corner) the second turns the first's normal. A wetting
+        wall's array needs its surface normal and the depth of each particle
+        below the surface (``make_wall_array(normal=, depth=)``).
     wall_color : bool
         The wetting walls take the fluid's colour extended along the contact
         angle, a normal turned to it and their pressure jump where that colour
@@ -709,21 +711,31 @@ class ThetaWCSPHScheme(Scheme):
             g1 += [ColorGradientNumberDensity(dest=w, sources=st_phases, dim=self.dim),
                    UnitNormalThreshold(dest=w, sources=None, epsilon=self.normal_epsilon)]
         # 1b. the smoothed normal's direction (needs every neighbour's n: a pass of its
-        # own), then the contact-angle correction (walls of one angle share one)
-        turn = []
+        # own), then the contact-angle correction (walls of one angle share one). The
+        # corrections of one particle array share its wall sums (d_cw*): a second angle
+        # takes a group of its own (after the first), or its sums would add to the first's
+        turn, more = [], []
         for name in st_phases + color_walls:
             if self.normal_smoothing:
                 turn.append(NormalSmoothing(dest=name, sources=st_phases + color_walls))
             thetas = ([self.contact_angle[name]] if name in color_walls
                       else sorted(set(self.contact_angle.values())))
-            turn += [ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
-                                        width=width) for theta in thetas]
+            for k, theta in enumerate(thetas):
+                eq = ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
+                                        width=width)
+                if k == 0:
+                    turn.append(eq)
+                else:
+                    more += [[] for _ in range(k - len(more))]
+                    more[k - 1].append(eq)
         if self.normal_smoothing:
             groups.append(Group(equations=g1, real=False, name='density_normal'))
             if turn:
                 groups.append(Group(equations=turn, real=False, name='normal'))
         else:
             groups.append(Group(equations=g1 + turn, real=False, name='density_normal'))
+        groups += [Group(equations=eqs, real=False, name=f'normal_angle_{k + 2}')
+                   for k, eqs in enumerate(more)]
 
         # 2. wall extrapolation (needs the fluids' pressure from group 1)
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)

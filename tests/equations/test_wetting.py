@@ -292,3 +292,57 @@ def test_interface_distance_and_wall_colour_of_a_sharp_interface(theta):
 
 def dx_of_lattice():
     return wall_lattice()[3]
+
+
+def channel_normals(contact_angle, n=32, height=1.0):
+    """The scheme's normal passes on a vertical interface (liquid at x < 0) across a
+    channel between a wall below y = 0 and one above y = ``height``: the liquid's
+    ``(y, nflag, n̂)`` after the contact-angle correction of ``contact_angle``."""
+    from mpsph.schemes import Phase, ThetaWCSPHScheme
+    dx = 1.0 / n
+    scheme = ThetaWCSPHScheme([Phase('liquid', 1.0, 0.1, 10.0), Phase('gas', 1.0, 0.1, 10.0)],
+                              walls=['bottom', 'top'], dx=dx, hdx=HDX,
+                              sigma={('liquid', 'gas'): 1.0}, contact_angle=contact_angle,
+                              wall_color=False)
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    X, Y = np.meshgrid(ax, (np.arange(int(round(height * n))) + 0.5) * dx, indexing='ij')
+    x, y = X.ravel(), Y.ravel()
+    arrays = [scheme.make_phase_array('liquid', x=x[x < 0], y=y[x < 0], color=1.0),
+              scheme.make_phase_array('gas', x=x[x > 0], y=y[x > 0], color=0.0)]
+    layers = (np.arange(4) + 0.5) * dx
+    for name, yw, point, normal in (('bottom', -layers, (0, 0, 0), (0, 1.0, 0)),
+                                    ('top', height + layers, (0, height, 0), (0, -1.0, 0))):
+        Xw, Yw = np.meshgrid(ax, yw, indexing='ij')
+        xw, ywr = Xw.ravel(), Yw.ravel()
+        nrm, depth = plane_wall_geometry(xw, ywr, 0 * xw, point, normal)
+        arrays.append(scheme.make_wall_array(name, normal=nrm, depth=depth, x=xw, y=ywr))
+    groups = [g for g in scheme.get_equations() if g.name.startswith(('density_normal',
+                                                                      'normal'))]
+    evaluate(arrays, groups, WendlandQuintic(dim=2))
+    liq = arrays[0]
+    # copies: the views die with the arrays
+    return liq.y.copy(), liq.nflag.copy(), np.c_[liq.nhx, liq.nhy, liq.nhz], groups
+
+
+def test_walls_of_two_angles_turn_their_own_particles():
+    # a hydrophilic floor and a hydrophobic ceiling: each wall's particles get the normal
+    # they get when that wall alone has an angle (the corrections of one array share its
+    # wall sums, so the second angle runs in a pass of its own)
+    y, flag, n2, groups = channel_normals({'bottom': 30.0, 'top': 150.0})
+    assert [g.name for g in groups] == ['density_normal', 'normal_angle_2']
+    _, _, nb, _ = channel_normals({'bottom': 30.0})
+    _, _, nt, _ = channel_normals({'top': 150.0})
+    low, high = (flag > 0) & (y < 0.5), (flag > 0) & (y > 0.5)
+    assert low.sum() >= 4 and high.sum() >= 4
+    assert np.allclose(n2[low], nb[low], atol=1e-12)
+    assert np.allclose(n2[high], nt[high], atol=1e-12)
+    # and the angles are the walls' own: the first row's normal is the blend of the
+    # raw normal and the wall's at α(Δx/2), δ = (2 hdx − 1/2) Δx; the raw normal is
+    # horizontal to within 1.5° (its sum stops at the wall: no wall colour here)
+    a = 0.5 * (1 + np.cos(np.pi * 0.5 / (2 * HDX - 0.5)))
+    for rows, wall_n, theta in ((y < 1 / 32, np.array([0, 1.0, 0]), 30.0),
+                                (y > 1 - 1 / 32, np.array([0, -1.0, 0]), 150.0)):
+        c, s = np.cos(np.radians(theta)), np.sin(np.radians(theta))
+        expected = np.degrees(np.arctan2(a * s + 1 - a, a * c))
+        ang = np.degrees(np.arccos(-(n2[rows & (flag > 0)] @ wall_n)))
+        assert ang.size == 2 and np.allclose(ang, expected, atol=1.5), (ang, expected)
