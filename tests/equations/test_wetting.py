@@ -346,3 +346,46 @@ def test_walls_of_two_angles_turn_their_own_particles():
         expected = np.degrees(np.arctan2(a * s + 1 - a, a * c))
         ang = np.degrees(np.arccos(-(n2[rows & (flag > 0)] @ wall_n)))
         assert ang.size == 2 and np.allclose(ang, expected, atol=1.5), (ang, expected)
+
+
+@pytest.mark.parametrize('theta', [50.0, 150.0])
+def test_curvature_target_gives_an_exact_cap_its_own_normals(theta):
+    # the correction alone on the exact normals of a circular cap meeting the wall at θ
+    # (κ = 1/R; each particle takes the normal of the cap's point at its height,
+    # cos φ = cos θ + y/R, on both contact lines): with the target turning to
+    # that angle the band keeps the cap's own normals (what makes the cap an
+    # equilibrium), with the fixed target they turn to a straight line's at θ
+    n, R = 40, 0.3
+    dx = 1.0 / n
+    ax = (np.arange(-n // 2, n // 2) + 0.5) * dx
+    up = (np.arange(-4, n) + 0.5) * dx
+    X, Y = np.meshgrid(ax, up, indexing='ij')
+    x, y = X.ravel(), Y.ravel()
+    t = np.radians(theta)
+    yc = -R * np.cos(t)
+    fluid = y > 0
+    width = (2 * HDX - 0.5) * dx
+    phi = np.arccos(np.clip(np.cos(t) + y[fluid] / R, -1, 1))
+    side = -np.sign(x[fluid])              # the wall-tangential way into the liquid
+    exact = np.c_[side * np.sin(phi), -np.cos(phi), 0 * phi]
+    near = np.abs(np.hypot(x[fluid], y[fluid] - yc) - R) < 1.5 * dx
+    err = {}
+    for follow in (0, 1):
+        pa = fluid_array('fluid', x[fluid], y[fluid], dx)
+        for p in WETTING_PROPS:
+            pa.add_property(p)
+        pa.nhx[:], pa.nhy[:], pa.nhz[:] = exact.T
+        pa.nflag[:] = near
+        pa.kappa[:] = 1.0 / R          # the previous evaluation's curvature
+        wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+        evaluate([pa, wall], [Group(equations=[ContactAngleNormal(
+            dest='fluid', sources=['wall'], theta=theta, width=width,
+            follow_curvature=follow)], real=False)], WendlandQuintic(dim=2))
+        band = near & (pa.y < width)
+        cos_err = np.einsum('ij,ij->i', np.c_[pa.nhx, pa.nhy, pa.nhz][band], exact[band])
+        err[follow] = np.degrees(np.arccos(np.clip(cos_err, -1, 1)))
+    assert err[0].size >= 4
+    # the turning target: the cap's own normals
+    assert err[1].max() < 1e-6, err[1]
+    # the fixed one misses α (θ − φ), θ − φ ≈ κ d / sin θ: degrees, more at 150°
+    assert err[0].max() > (3.0 if theta > 90 else 1.0), err[0]
