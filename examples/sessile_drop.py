@@ -207,7 +207,6 @@ class SessileDrop(MpsphCase):
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
                     curvature_smoothing=self.scheme.curvature_smoothing,
                     normal_smoothing=self.scheme.normal_smoothing,
-                    wetting_curvature=self.scheme.wetting_curvature,
                     wall_color_model=self.scheme.wall_color_model,
                     pressure=self.scheme.pressure, density=self.scheme.density,
                     kernel=self.scheme.kernel, hdx=self.scheme.hdx)

@@ -87,43 +87,15 @@ class ContactAngleNormal(Equation):
         the sessile drop (``docs/benchmarks``): a narrower δ helps at 50° and 90°
         and hurts at 30°.
 
-    follow_curvature : int
-        0 (default): the target n^w is the one at θ_D, the same across the band.
-        1 or 2: the target turns with the interface's curvature, to the angle a
-        circle (in 3D a sphere) of the particle's curvature κ meeting the wall at
-        θ_D has at the particle's distance d from it,
-
-        .. math::
-
-            \cos\varphi_a = \cos\theta_D + \frac{\kappa_a\, d_a}{\mathrm{dim} - 1},
-            \qquad |\varphi_a - \theta_D| \le \pi/4,
-
-        with κ from the previous evaluation: the
-        particle's own (1, ``d_kappa``) or the smoothed one (2, ``d_ksm``). With
-        the fixed target, the normals in the band are those of a straight line,
-        whose divergence lacks α κ: an exact cap meeting the wall at θ_D is not an
-        equilibrium (its Laplace pressure is unbalanced in the band, by up to 17°
-        of turning over δ at 150° and R0/Δx = 20). With the turning target it is.
-    dim : int
-        2 or 3 (for ``follow_curvature``).
-
     Properties: ``d_nhx, d_nhy, d_nhz``, ``d_nflag``, ``d_cwx, d_cwy, d_cwz``,
-    ``d_cwd``, ``d_cww``, ``d_kappa``, ``d_ksm``, ``s_wnx, s_wny, s_wnz``,
-    ``s_wdepth``.
+    ``d_cwd``, ``d_cww``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
     """
 
-    def __init__(self, dest, sources, theta, width, follow_curvature=0, dim=2):
+    def __init__(self, dest, sources, theta, width):
         self.theta = theta
         self.width = width
-        self.follow_curvature = follow_curvature
-        self.dim = dim
-        self.theta_rad = theta * pi / 180.0
-        self.cos_t = cos(self.theta_rad)
-        self.sin_t = sin(self.theta_rad)
-        # 1/(dim − 1) and cos φ's range for |φ − θ_D| <= π/4
-        self.k_turn = 1.0 / (dim - 1.0)
-        self.cos_lo = cos(min(self.theta_rad + pi / 4.0, pi))
-        self.cos_hi = cos(max(self.theta_rad - pi / 4.0, 0.0))
+        self.cos_t = cos(theta * pi / 180.0)
+        self.sin_t = sin(theta * pi / 180.0)
         # π/δ as an attribute: a bare ``pi`` would be an undeclared variable in the
         # generated OpenCL/CUDA code
         self.k_blend = pi / width
@@ -146,7 +118,7 @@ class ContactAngleNormal(Equation):
         d_cww[d_idx] += WIJ
 
     def post_loop(self, d_idx, d_nhx, d_nhy, d_nhz, d_nflag, d_cwx, d_cwy, d_cwz,
-                  d_cwd, d_cww, d_kappa, d_ksm):
+                  d_cwd, d_cww):
         wn = sqrt(d_cwx[d_idx] * d_cwx[d_idx] + d_cwy[d_idx] * d_cwy[d_idx] +
                   d_cwz[d_idx] * d_cwz[d_idx])
         if d_cww[d_idx] > 1e-12:
@@ -170,21 +142,12 @@ class ContactAngleNormal(Equation):
             d = 0.0
         if d_nflag[d_idx] > 0.5 and d < self.width and wn > 1e-12 and tm > 1e-6:
             alpha = 0.5 * (1.0 + cos(self.k_blend * d))
-            ct = self.cos_t
-            st = self.sin_t
-            if self.follow_curvature > 0:
-                kap = d_kappa[d_idx]
-                if self.follow_curvature > 1:
-                    kap = d_ksm[d_idx]
-                ct = self.cos_t + kap * d * self.k_turn
-                if ct < self.cos_lo:
-                    ct = self.cos_lo
-                if ct > self.cos_hi:
-                    ct = self.cos_hi
-                st = sqrt(1.0 - ct * ct)
-            mx = alpha * (tx / tm * st - px * ct) + (1.0 - alpha) * d_nhx[d_idx]
-            my = alpha * (ty / tm * st - py * ct) + (1.0 - alpha) * d_nhy[d_idx]
-            mz = alpha * (tz / tm * st - pz * ct) + (1.0 - alpha) * d_nhz[d_idx]
+            mx = (alpha * (tx / tm * self.sin_t - px * self.cos_t) +
+                  (1.0 - alpha) * d_nhx[d_idx])
+            my = (alpha * (ty / tm * self.sin_t - py * self.cos_t) +
+                  (1.0 - alpha) * d_nhy[d_idx])
+            mz = (alpha * (tz / tm * self.sin_t - pz * self.cos_t) +
+                  (1.0 - alpha) * d_nhz[d_idx])
             mm = sqrt(mx * mx + my * my + mz * mz)
             if mm > 1e-12:
                 d_nhx[d_idx] = mx / mm

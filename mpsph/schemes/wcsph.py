@@ -174,11 +174,6 @@ class ThetaWCSPHScheme(Scheme):
         (:class:`mpsph.equations.interface.NormalSmoothing`, after Olejnik &
         Pozorski 2020), before the contact-angle correction; one neighbour pass
         more (default off).
-    wetting_curvature : bool
-        The contact-angle correction's target turns with the interface's
-        curvature across the blending band (``follow_curvature`` of
-        :class:`~mpsph.equations.wetting.ContactAngleNormal`, with the κ the
-        CSF takes: smoothed with ``curvature_smoothing``); default off.
     wetting_width : float
         Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
         (default: that largest value, at which the wall's first dummy layer
@@ -253,7 +248,7 @@ class ThetaWCSPHScheme(Scheme):
                  normal_epsilon=0.02, csf_density_scaling=True,
                  free_surface=None, pressure='theta', contact_angle=None,
                  wetting_width=None, wall_color=True, wall_color_model='distance',
-                 normal_smoothing=False, wetting_curvature=False,
+                 normal_smoothing=False,
                  curvature_smoothing=False,
                  viscous_transpose=False, bulk_viscosity=0.0, thermal=None, tf=1.0,
                  pfreq=None):
@@ -279,7 +274,6 @@ class ThetaWCSPHScheme(Scheme):
         self.wall_color = wall_color
         self.wall_color_model = wall_color_model
         self.normal_smoothing = normal_smoothing
-        self.wetting_curvature = wetting_curvature
         self.curvature_smoothing = curvature_smoothing
         self.viscous_transpose = viscous_transpose
         self.bulk_viscosity = bulk_viscosity
@@ -501,17 +495,13 @@ class ThetaWCSPHScheme(Scheme):
                            help='Unit normals from the kernel-averaged colour-gradient '
                                 'vectors (Olejnik & Pozorski 2020; one neighbour pass '
                                 'more; default off).')
-        group.add_argument('--wetting-curvature', action=argparse.BooleanOptionalAction,
-                           dest='wetting_curvature', default=None,
-                           help='The contact-angle normal turns with the curvature '
-                                'across the blending band (default off).')
 
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)
         kw = {}
         for k in ('density', 'pressure', 'p_b', 'delta', 'dt_factor', 'kernel', 'hdx',
                   'normal_epsilon', 'csf_density_scaling', 'wall_color', 'wall_color_model',
-                  'normal_smoothing', 'wetting_curvature',
+                  'normal_smoothing',
                   'curvature_smoothing', 'viscous_transpose', 'bulk_viscosity'):
             v = getattr(options, k, None)
             if v is not None:
@@ -725,7 +715,6 @@ class ThetaWCSPHScheme(Scheme):
         # corrections of one particle array share its wall sums (d_cw*): a second angle
         # takes a group of its own (after the first), or its sums would add to the first's
         turn, more = [], []
-        follow = (2 if self.curvature_smoothing else 1) if self.wetting_curvature else 0
         for name in st_phases + color_walls:
             if self.normal_smoothing:
                 turn.append(NormalSmoothing(dest=name, sources=st_phases + color_walls))
@@ -733,7 +722,7 @@ class ThetaWCSPHScheme(Scheme):
                       else sorted(set(self.contact_angle.values())))
             for k, theta in enumerate(thetas):
                 eq = ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
-                                        width=width, follow_curvature=follow, dim=self.dim)
+                                        width=width)
                 if k == 0:
                     turn.append(eq)
                 else:
