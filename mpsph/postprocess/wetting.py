@@ -141,4 +141,3 @@ def integrated_position(t, u, x0=0.0):
         raise ValueError('mpsph: integrated_position needs t and u of one shape (1D)')
     steps = 0.5 * (u[1:] + u[:-1]) * np.diff(t)
     return x0 + np.concatenate([[0.0], np.cumsum(steps)])
-

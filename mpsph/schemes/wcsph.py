@@ -714,7 +714,7 @@ class ThetaWCSPHScheme(Scheme):
         # own), then the contact-angle correction (walls of one angle share one). The
         # corrections of one particle array share its wall sums (d_cw*): a second angle
         # takes a group of its own (after the first), or its sums would add to the first's
-        turn, more = [], []
+        turn, later = [], {}
         for name in st_phases + color_walls:
             if self.normal_smoothing:
                 turn.append(NormalSmoothing(dest=name, sources=st_phases + color_walls))
@@ -723,19 +723,15 @@ class ThetaWCSPHScheme(Scheme):
             for k, theta in enumerate(thetas):
                 eq = ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
                                         width=width)
-                if k == 0:
-                    turn.append(eq)
-                else:
-                    more += [[] for _ in range(k - len(more))]
-                    more[k - 1].append(eq)
+                (later.setdefault(k + 1, []) if k else turn).append(eq)
         if self.normal_smoothing:
             groups.append(Group(equations=g1, real=False, name='density_normal'))
             if turn:
                 groups.append(Group(equations=turn, real=False, name='normal'))
         else:
             groups.append(Group(equations=g1 + turn, real=False, name='density_normal'))
-        groups += [Group(equations=eqs, real=False, name=f'normal_angle_{k + 2}')
-                   for k, eqs in enumerate(more)]
+        groups += [Group(equations=eqs, real=False, name=f'normal_angle_{k}')
+                   for k, eqs in later.items()]
 
         # 2. wall extrapolation (needs the fluids' pressure from group 1)
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)
