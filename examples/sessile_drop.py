@@ -40,6 +40,15 @@ the particle's own κ): the equilibrium cap has one curvature, and with the raw 
 CSF's spurious current keeps the R0/Δx = 20 drop from coming to rest (θ_D = 50°: 58° ±
 6° instead of 51.2° ± 0.2°).
 
+The unit normal is the direction of the kernel-averaged colour-gradient vectors by default
+(:class:`mpsph.equations.interface.NormalSmoothing`, ``--no-normal-smoothing``: each
+particle's own), before the contact-angle turn: at R0/Δx = 20 with the particles' own
+normals the contact lines leave the angle they held after t ≈ 32 (from the half-disc,
+last quarter to t = 40: 150° stops at 147.1°, 30° recedes to 32.0°, heights −0.9 / +4.9 %),
+with the smoothed ones 148.9° and 30.5° (−0.4 / +3.9 %); at R0/Δx = 10 the 150° drop is
+less steady with them (152.2°, spread 3.3°, against 151.1°, spread 1.0°; docs/benchmarks,
+"Wetting").
+
 The pressure term is the density-weighted inter-particle pressure of Adami et al. (2013)
 by default (``--pressure-form theta``: the lecture's Θ form). With the Θ form a gas
 particle beside the drop feels the liquid's Laplace pressure through the sum (p_a/Θ_a² +
@@ -82,10 +91,12 @@ class SessileDrop(MpsphCase):
     # defaults a subclass may change (one place)
     defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
                     substrate='slip')
-    # an equilibrium shape: the smoothed curvature lets it come to rest, and the
-    # density-weighted pressure closes the gap the Θ form opens between the phases
+    # an equilibrium shape: the smoothed curvature lets it come to rest, the
+    # density-weighted pressure closes the gap the Θ form opens between the phases,
+    # and the smoothed normals keep the R0/Δx = 20 contact lines where they stop
     # (docs/benchmarks, "Wetting")
-    scheme_defaults = {'curvature_smoothing': True, 'pressure': 'density_weighted'}
+    scheme_defaults = {'curvature_smoothing': True, 'pressure': 'density_weighted',
+                       'normal_smoothing': True}
 
     def add_case_options(self, group):
         d = self.defaults

@@ -103,7 +103,9 @@ PLAN = {
                                         'spike_tip_t5', 'bubble_tip_t5', 'S_t5']),
     'coalescing_bubbles': ([('Eo 16, Mo 2e-4, 1000:1', [])], [20, 40, 60],
                            ['t_merge', 'area_change']),
-    'sessile_drop': ([(f'theta {t}', ['--theta', str(t)]) for t in (30, 50, 90)] +
+    # 30° and 150° from the half-disc to t = 40: the last degrees are slow (Cox–Voinov)
+    'sessile_drop': ([('theta 30', ['--theta', '30', '--t-end', '40'])] +
+                     [(f'theta {t}', ['--theta', str(t)]) for t in (50, 90)] +
                      [('theta 150', ['--theta', '150', '--t-end', '40'])] +
                      # the other way to equilibrium: a cap below θ_D recedes, above spreads
                      [('theta 30, from 20°', ['--theta', '30', '--initial-angle', '20']),
@@ -159,10 +161,11 @@ SKIP = {('static_drop', 'ratio 1000', 40),
         ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
-# parameters that name a model choice added after rows of the case were run: a row whose
-# results lack one was run with the previous model (marked † in the report)
-MODEL_PARAMETERS = {'sessile_drop': ('wall_color_model',),
-                    'droplet_in_airflow': ('wall_color_model',)}
+# model choices whose default changed (or which were added) after rows of the case were
+# run, with their current default: a row whose results lack one or hold another value was
+# run with a previous model (marked † in the report)
+MODEL_PARAMETERS = {'sessile_drop': {'wall_color_model': 'distance', 'normal_smoothing': True},
+                    'droplet_in_airflow': {'wall_color_model': 'distance'}}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
 
@@ -267,8 +270,8 @@ def write_report(table, outdir):
     for case in dict.fromkeys(r['case'] for r in table):
         rows = [r for r in table if r['case'] == case]
         keys = PLAN[case][2]
-        # rows run before a model parameter of the case existed are marked
-        newer = set(MODEL_PARAMETERS.get(case, ()))
+        # rows run with a previous model of the case are marked
+        current = MODEL_PARAMETERS.get(case, {})
         older = set()
         lines += [f'## {case}', '',
                   '| variant | nx | particles | steps | ms/step | µs/particle-step | '
@@ -288,7 +291,8 @@ def write_report(table, outdir):
             errs = ' | '.join(cell(res, k) for k in keys)
             od = r.get('order')
             ods = ', '.join(f'{k}: {v:.2f}' for k, v in od.items() if v is not None) if od else ''
-            lacks = newer - set(res.get('parameters', {}))
+            params = res.get('parameters', {})
+            lacks = {k for k, v in current.items() if params.get(k) != v}
             older |= lacks
             mark = ' †' if lacks else ''
             lines.append(f"| {r['variant']}{mark} | {r['nx']} | {n} | {res['steps']} | "
@@ -297,9 +301,10 @@ def write_report(table, outdir):
             lines += ['', '*Italics*: the metric itself, where the variant has no reference '
                       'to take an error against (compare across the resolutions).']
         if older:
-            lines += ['', f"†: run before the parameter(s) {', '.join(sorted(older))} existed "
-                      '(the previous model; see docs/benchmarks); "order" across † and '
-                      'unmarked rows compares two models.']
+            now = ', '.join(f'{k} = {current[k]}' for k in sorted(older))
+            lines += ['', f'†: run with a previous model, before the current {now} '
+                      '(see docs/benchmarks); "order" across † and unmarked rows compares '
+                      'two models.']
         lines.append('')
     with open(os.path.join(outdir, 'README.md'), 'w') as f:
         f.write('\n'.join(lines) + '\n')

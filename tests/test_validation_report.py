@@ -1,4 +1,4 @@
-"""The validation report marks rows run before a case parameter existed."""
+"""The validation report marks rows run with a previous model of the case."""
 from mpsph import validation as V
 
 
@@ -10,18 +10,25 @@ def row(variant, nx, params):
 
 
 def test_rows_of_an_older_model_are_marked(tmp_path):
-    table = [row('theta 30', 10, {'theta': 30, 'wall_color_model': 'distance'}),
+    now = {'wall_color_model': 'distance', 'normal_smoothing': True}
+    table = [row('theta 30', 10, dict(now, theta=30)),
              row('theta 30', 20, {'theta': 30})]
     V.write_report(table, str(tmp_path))
     text = (tmp_path / 'README.md').read_text()
     lines = [ln for ln in text.splitlines() if ln.startswith('| theta 30')]
     assert lines[0].startswith('| theta 30 | 10 |')
     assert lines[1].startswith('| theta 30 † | 20 |')
-    assert '†: run before the parameter(s) wall_color_model existed' in text
+    assert ('†: run with a previous model, before the current normal_smoothing = True, '
+            'wall_color_model = distance') in text
     V.write_report(table[:1], str(tmp_path))
     assert '†' not in (tmp_path / 'README.md').read_text()
     # a parameter only some variants have is not a model change
-    other = [dict(row('theta 30', 10, {'theta': 30, 'wall_color_model': 'distance',
-                                        'eo': 1.0})), table[0]]
+    other = [row('theta 30', 10, dict(now, theta=30, eo=1.0)), table[0]]
     V.write_report(other, str(tmp_path))
     assert '†' not in (tmp_path / 'README.md').read_text()
+    # a model choice at another value than the current default is a previous model
+    V.write_report([row('theta 30', 10, dict(now, theta=30, normal_smoothing=False))],
+                   str(tmp_path))
+    text = (tmp_path / 'README.md').read_text()
+    assert '| theta 30 † | 10 |' in text
+    assert 'before the current normal_smoothing = True (' in text

@@ -157,7 +157,9 @@ class NormalSmoothing(Equation):
     which must run before, in an earlier group (the sums read the neighbours'
     finished :math:`\mathbf{n}_b`). The sum is weighted by :math:`|\mathbf{n}_b|`
     (the bulk's zero vectors add nothing), so it keeps a straight interface's
-    normal exactly and turns a curved one's by O(h²κ²).
+    normal exactly and turns a curved one's by O(h²κ²). The sessile drop's default: at
+    R0/Δx = 20 its contact lines stay where they stop (150° from the half-disc: 148.9°
+    against 147.1° and spreading with the particles' own normals; ``docs/benchmarks``).
 
     Properties: ``d_nflag``, ``d_nhx, d_nhy, d_nhz``, ``s_nx, s_ny, s_nz``, ``s_theta``.
     """

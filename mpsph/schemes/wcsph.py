@@ -173,7 +173,7 @@ class ThetaWCSPHScheme(Scheme):
         Unit normals from the kernel-averaged colour-gradient vectors
         (:class:`mpsph.equations.interface.NormalSmoothing`, after Olejnik &
         Pozorski 2020), before the contact-angle correction; one neighbour pass
-        more (default off).
+        more (default off; the sessile drop's default).
     wetting_width : float
         Blending width δ of the contact-angle correction, 0 < δ ≤ 2h − Δx/2
         (default: that largest value, at which the wall's first dummy layer
@@ -494,7 +494,7 @@ class ThetaWCSPHScheme(Scheme):
                            dest='normal_smoothing', default=None,
                            help='Unit normals from the kernel-averaged colour-gradient '
                                 'vectors (Olejnik & Pozorski 2020; one neighbour pass '
-                                'more; default off).')
+                                'more; default off, on in the sessile drop).')
 
     def consume_user_options(self, options):
         # --kernel is PySPH's own option (it also sets the solver's kernel)

@@ -47,8 +47,7 @@ VARIANTS = [('static_drop', ['--density', 'continuity']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
             ('heated_cavity', ['--ga', '0.2']), ('heated_cavity', ['--scheme', 'wcsph']),
             ('rayleigh_taylor', ['--linear']),
-            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip']),
-            ('sessile_drop', ['--normal-smoothing'])]
+            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip'])]
 
 
 @pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--walls', 'ghost', '--correction',
