@@ -162,10 +162,10 @@ SKIP = {('static_drop', 'ratio 1000', 40),
                                           'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}
 # model choices whose default changed (or which were added) after rows of the case were
-# run, with their current default: a row whose results lack one or hold another value was
-# run with a previous model (marked † in the report)
-MODEL_PARAMETERS = {'sessile_drop': {'wall_color_model': 'distance', 'normal_smoothing': True},
-                    'droplet_in_airflow': {'wall_color_model': 'distance'}}
+# run: a row whose results lack one or hold another value than the case's current
+# default was run with a previous model (marked † in the report)
+MODEL_PARAMETERS = {'sessile_drop': ('wall_color_model', 'normal_smoothing'),
+                    'droplet_in_airflow': ('wall_color_model',)}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
 
@@ -260,6 +260,18 @@ def cell(res, key):
     return f'{v:.4g}' if key in res['errors'] else f'*{v:.4g}*'
 
 
+def current_model(case):
+    """``{parameter: value}`` of the case's ``MODEL_PARAMETERS`` as the case sets them now:
+    its scheme's defaults, overridden by the case's ``scheme_defaults``."""
+    names = MODEL_PARAMETERS.get(case, ())
+    if not names:
+        return {}
+    from mpsph.cli import load_case
+    app = load_case(case)
+    scheme = app().scheme
+    return {k: app.scheme_defaults.get(k, getattr(scheme, k)) for k in names}
+
+
 def write_report(table, outdir):
     with open(os.path.join(outdir, 'validation.json'), 'w') as f:
         json.dump(table, f, indent=1)
@@ -271,7 +283,7 @@ def write_report(table, outdir):
         rows = [r for r in table if r['case'] == case]
         keys = PLAN[case][2]
         # rows run with a previous model of the case are marked
-        current = MODEL_PARAMETERS.get(case, {})
+        current = current_model(case)
         older = set()
         lines += [f'## {case}', '',
                   '| variant | nx | particles | steps | ms/step | µs/particle-step | '
