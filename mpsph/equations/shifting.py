@@ -19,28 +19,45 @@ from math import sqrt
 from pysph.sph.equation import Equation
 
 
-class ShiftConcentrationGradient(Equation):
-    r"""**Gradient of the particle concentration, with the pair term** ([Lind2012]_, [Monaghan2000]_)
+class InterfaceShiftVelocity(Equation):
+    r"""**Shift velocity, tangential at the interface** ([Lind2012]_, [Mokos2017]_, [Monaghan2000]_)
 
     .. math::
 
         \nabla C_a = V \sum_b \Big[1 + R\Big(\frac{W_{ab}}{W(\Delta x)}\Big)^{4}\Big]
-        \nabla_a W_{ab},
+        \nabla_a W_{ab}, \qquad
+        \mathbf{u}^s_a = -A\,h\,|\mathbf{u}_a|\,\nabla C_a, \qquad
+        \mathbf{u}^s_a \leftarrow (\mathbf{I} - \hat{\mathbf{n}}_a\hat{\mathbf{n}}_a)\,
+        \mathbf{u}^s_a \quad\text{where } N_a = 1,
 
-    over every phase and the walls, with the lattice volume V = Δx^d for every
-    neighbour: the concentration of particles whatever their phase (the phases
-    share one spacing), so it is smooth across the interface and a wall's
-    dummy particles push a fluid particle off the wall it comes too close to.
-    The lattice volume rather than 1/Θ_b because this sum shares the neighbour
-    pass in which Θ is summed (no pass of its own). R = ``tensile`` = 0.2;
-    ``wdx`` = W(Δx, h), given by the scheme. Zero on a regular lattice, whatever
-    its spacing ratio; the pair term makes a clump or a column of close pairs
+    so that the step moves the particle by δr = u^s δt = −A h |u| δt ∇C
+    (Lind's Fickian shift) in addition to its velocity, and a particle in the
+    interface band (a reliable normal, N = 1) only along the interface: a
+    shift across it would carry a particle into the other phase.
+
+    ∇C is the gradient of the concentration of particles whatever their phase,
+    summed over every phase and the walls with the lattice volume V = Δx^d for
+    every neighbour (the phases share one spacing), so it is smooth across the
+    interface and a wall's dummy particles push a fluid particle off the wall
+    it comes too close to. It is zero on a regular lattice, whatever its
+    spacing ratio; Monaghan's pair term (R = ``tensile`` = 0.2; ``wdx`` =
+    W(Δx, h), given by the scheme) makes a clump or a column of close pairs
     push itself apart.
 
-    Properties: ``d_gcx, d_gcy, d_gcz``.
+    The shift is proportional to the particle's own speed, so it stops with
+    the flow: it heals the particle arrangement a large deformation leaves
+    behind (the columns of a drop spreading to a small angle) and cannot move
+    a drop at rest. The velocity is not Taylor-corrected to the new position
+    (the shift per step is a small fraction of |u| δt). For the two phases of
+    an interface; in the force group, after the unit normal is final: the loop
+    shares the pressure force's neighbour pass, post_loop reads n̂.
+
+    Properties: ``d_us, d_vs, d_ws``, ``d_gcx, d_gcy, d_gcz``, ``d_u, d_v, d_w``,
+    ``d_h``, ``d_nflag``, ``d_nhx, d_nhy, d_nhz``.
     """
 
-    def __init__(self, dest, sources, volume, wdx, tensile=0.2):
+    def __init__(self, dest, sources, coefficient, volume, wdx, tensile=0.2):
+        self.coefficient = coefficient
         self.volume = volume
         self.wdx = wdx
         self.tensile = tensile
@@ -58,36 +75,6 @@ class ShiftConcentrationGradient(Equation):
         d_gcx[d_idx] += fac * DWIJ[0]
         d_gcy[d_idx] += fac * DWIJ[1]
         d_gcz[d_idx] += fac * DWIJ[2]
-
-
-class InterfaceShiftVelocity(Equation):
-    r"""**Shift velocity, tangential at the interface** ([Lind2012]_, [Mokos2017]_)
-
-    .. math::
-
-        \mathbf{u}^s_a = -A\,h\,|\mathbf{u}_a|\,\nabla C_a, \qquad
-        \mathbf{u}^s_a \leftarrow (\mathbf{I} - \hat{\mathbf{n}}_a\hat{\mathbf{n}}_a)\,
-        \mathbf{u}^s_a \quad\text{where } N_a = 1,
-
-    so that the step moves the particle by δr = u^s δt = −A h |u| δt ∇C
-    (Lind's Fickian shift) in addition to its velocity, and a particle in the
-    interface band (a reliable normal, N = 1) only along the interface: a
-    shift across it would carry a particle into the other phase. The shift is
-    proportional to the particle's own speed, so it stops with the flow: it
-    heals the particle arrangement a large deformation leaves behind (the
-    columns of a drop spreading to a small angle) and cannot move a drop at
-    rest. The velocity is not Taylor-corrected to the new position (the shift
-    per step is a small fraction of |u| δt). For the two phases of an interface
-    (it reads their normals); run after the unit normal is final (the force
-    group).
-
-    Properties: ``d_us, d_vs, d_ws``, ``d_gcx, d_gcy, d_gcz``, ``d_u, d_v, d_w``,
-    ``d_h``, ``d_nflag``, ``d_nhx, d_nhy, d_nhz``.
-    """
-
-    def __init__(self, dest, sources, coefficient):
-        self.coefficient = coefficient
-        super().__init__(dest, sources)
 
     def post_loop(self, d_idx, d_us, d_vs, d_ws, d_gcx, d_gcy, d_gcz, d_u, d_v, d_w,
                   d_h, d_nflag, d_nhx, d_nhy, d_nhz):

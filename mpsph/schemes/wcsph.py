@@ -15,9 +15,7 @@ Groups per evaluation (only the ones a scene needs are built):
 1. ``density_normal`` (all fluids and walls as destinations; real=False so that
    periodic ghosts carry valid values): Θ and ρ (summation) and the equation of
    state, with ``bulk_viscosity`` the bulk-viscous pressure −ρν_b∇·u; the colour
-   gradient and unit normal on the two surface-tension phases (with ``shift`` their
-   concentration gradient ∇C too, whose shift velocity the force group's post_loop
-   sets and the corrector adds to the move).
+   gradient and unit normal on the two surface-tension phases.
 2. ``walls``: wall pressure and no-slip velocity extrapolated from the fluids
    (only when there are walls; wall particles only).
 3. ``forces``: pressure, viscous (harmonic mean, optionally with the (∇u)ᵀ·∇μ
@@ -28,7 +26,9 @@ Groups per evaluation (only the ones a scene needs are built):
    its CSF force, in post_loop): one pass fewer than a separate curvature
    group (measured: the three passes cost about the same each). With
    ``curvature_smoothing`` the curvature is a group of its own (``curvature``)
-   before this one, whose pass then averages the neighbours' κ.
+   before this one, whose pass then averages the neighbours' κ. With ``shift``
+   the interface phases' shift velocity (the concentration gradient in this
+   pass, u^s in post_loop from the final n̂), which the corrector adds to the move.
 """
 import argparse
 import math
@@ -48,7 +48,7 @@ from mpsph.equations.interface import (
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
-from mpsph.equations.shifting import InterfaceShiftVelocity, ShiftConcentrationGradient
+from mpsph.equations.shifting import InterfaceShiftVelocity
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.equations.wetting import (ContactAngleNormal, InterfaceDistance,
                                      WallColorExtrapolation, WallColorSignedDistance,
@@ -733,10 +733,6 @@ class ThetaWCSPHScheme(Scheme):
                                                       dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
-            if self.shifted(name):
-                g1.append(ShiftConcentrationGradient(
-                    dest=name, sources=everything, volume=self.dx ** self.dim,
-                    wdx=self.get_kernel().kernel([self.dx, 0.0, 0.0], self.dx, self.h)))
         for w in walls:
             g1.append(NumberDensitySummation(dest=w, sources=everything))
         for w in color_walls:
@@ -833,8 +829,10 @@ class ThetaWCSPHScheme(Scheme):
                 g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
                                           rho_mean=rho_mean, smoothed=smooth))
             if self.shifted(name):
-                g3.append(InterfaceShiftVelocity(dest=name, sources=None,
-                                                 coefficient=self.shift))
+                g3.append(InterfaceShiftVelocity(
+                    dest=name, sources=everything, coefficient=self.shift,
+                    volume=self.dx ** self.dim,
+                    wdx=self.get_kernel().kernel([self.dx, 0.0, 0.0], self.dx, self.h)))
             if th is not None:
                 g3 += th.force_equations(name, self.gravity)
                 continue

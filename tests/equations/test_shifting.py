@@ -5,7 +5,7 @@ from pysph.base.kernels import WendlandQuintic
 from pysph.base.utils import get_particle_array
 from pysph.sph.equation import Group
 
-from mpsph.equations.shifting import InterfaceShiftVelocity, ShiftConcentrationGradient
+from mpsph.equations.shifting import InterfaceShiftVelocity
 from mpsph.schemes import Phase, ThetaWCSPHScheme
 from mpsph.validate import ParameterError
 from tests.helpers import evaluate, lattice, periodic
@@ -26,10 +26,9 @@ def shift_velocity(pa, coefficient=2.0):
     """u^s of one evaluation on the periodic unit box."""
     k = WendlandQuintic(dim=2)
     wdx = k.kernel([DX, 0.0, 0.0], DX, HDX * DX)
-    groups = [Group(equations=[ShiftConcentrationGradient(
-                  dest='fluid', sources=['fluid'], volume=DX ** 2, wdx=wdx)]),
-              Group(equations=[InterfaceShiftVelocity(dest='fluid', sources=None,
-                                                      coefficient=coefficient)])]
+    groups = [Group(equations=[InterfaceShiftVelocity(
+                  dest='fluid', sources=['fluid'], coefficient=coefficient,
+                  volume=DX ** 2, wdx=wdx)])]
     evaluate([pa], groups, k, domain=periodic(1.0))
     return pa.us.copy(), pa.vs.copy()
 
@@ -122,18 +121,21 @@ def test_shift_needs_summation_density_and_an_interface():
 
 
 def test_shift_equations_and_stepper_only_where_asked():
-    """shift > 0: ∇C in the density pass, u^s in the force pass and the shifting step
-    for both phases; shift = 0 builds none of them (no cost)."""
+    """shift > 0: the shift (∇C over every phase and wall, u^s) in the force pass and
+    the shifting step for both phases; shift = 0 builds none of them (no cost)."""
     from mpsph.schemes.steps import PECStepVelocityShift
 
     def names(s):
         return [type(e).__name__ for g in s.get_equations() for e in g.equations]
 
     on = two_phase_scheme(shift=2.0)
-    assert names(on).count('ShiftConcentrationGradient') == 2
+    forces = [g for g in on.get_equations() if g.name == 'forces'][0]
+    shifts = [e for e in forces.equations if isinstance(e, InterfaceShiftVelocity)]
+    assert sorted(e.dest for e in shifts) == ['gas', 'liquid']
+    assert all(sorted(e.sources) == ['gas', 'liquid'] for e in shifts)
     assert names(on).count('InterfaceShiftVelocity') == 2
     on.configure_solver(dt=1e-4, tf=1e-3)
     assert all(isinstance(st, PECStepVelocityShift)
                for st in on.solver.integrator.steppers.values())
     off = two_phase_scheme()
-    assert not {'ShiftConcentrationGradient', 'InterfaceShiftVelocity'} & set(names(off))
+    assert 'InterfaceShiftVelocity' not in names(off)
