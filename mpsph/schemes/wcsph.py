@@ -247,7 +247,7 @@ class ThetaWCSPHScheme(Scheme):
         (:mod:`mpsph.equations.shifting`; default 0, off; summation density
         only). Not part of the lecture's scheme: it heals the particle
         arrangement a large deformation leaves (a drop spreading to 30°) and
-        stops with the flow. ∇C shares the density pass: no pass of its own.
+        stops with the flow. ∇C shares the force pass: no pass of its own.
     """
 
     name = 'theta_wcsph'
