@@ -39,7 +39,7 @@ class DropletInAirflow(SessileDrop):
     nx_range = (4, 200)
     history_every = 100
     defaults = dict(theta=30.0, ohnesorge=1.0, density_ratio=1000.0, viscosity_ratio=100.0,
-                    substrate='no_slip')
+                    substrate='no_slip', wetting_width_dx=None)
     # the raw curvature: the smoothing lowers the surface tension of a strongly deformed
     # interface a few h across (Hysing's bubble) and raises the static drop's spurious
     # currents at 1000:1 (docs/benchmarks, "Wetting")

@@ -61,6 +61,12 @@ columns, so that the drop's axis lies between two of them: the run keeps the mir
 symmetry to round-off, and a column on the axis could only move along it (it kept the
 half-disc's 20 particles and the height +3.9 % at t = 40; docs/benchmarks, "Wetting").
 
+The contact-angle normal is turned over the δ = 1.75 Δx nearest the substrate by default
+(``--wetting-width``, in Δx; the scheme's largest, 2h − Δx/2 = 2.5 Δx, where it is
+smaller): the band's turned normals pull the apparent angle towards 90° by an amount that
+grows with its width, and at R0/Δx = 20 the 150° drop from the half-disc stopped at
+146.6° with δ = 2.5 Δx, the 30° drop at 28.7° with δ = 1.25 Δx (docs/benchmarks, "Wetting").
+
 The pressure term is the density-weighted inter-particle pressure of Adami et al. (2013)
 by default (``--pressure-form theta``: the lecture's Θ form). With the Θ form a gas
 particle beside the drop feels the liquid's Laplace pressure through the sum (p_a/Θ_a² +
@@ -101,8 +107,11 @@ class SessileDrop(MpsphCase):
     nx_range = (6, 400)
     history_every = 50
     # defaults a subclass may change (one place)
+    # wetting_width_dx: δ/Δx of the contact-angle normal (None: the scheme's largest,
+    # 2h - Δx/2); 1.75 Δx holds all four angles within 2° and the heights within 2 %
+    # at R0/Δx = 20, where 2.5 Δx stops the 150° drop at 146.6° (docs/benchmarks, "Wetting")
     defaults = dict(theta=50.0, ohnesorge=0.5, density_ratio=10.0, viscosity_ratio=10.0,
-                    substrate='slip')
+                    substrate='slip', wetting_width_dx=1.75)
     # an equilibrium shape: the smoothed curvature lets it come to rest, the
     # density-weighted pressure closes the gap the Θ form opens between the phases,
     # the smoothed normals keep the R0/Δx = 20 contact lines where they stop and the
@@ -139,9 +148,12 @@ class SessileDrop(MpsphCase):
                            help='Liquid c0 over max(√(σ/(ρ_L R0)), √(g R0)), 1..1000.')
         group.add_argument('--c-ratio', type=float, default=None, dest='c_ratio',
                            help='c0_gas / c0_liquid, 0.1..100 (default √(ρ_L/ρ_G)).')
+        ww = d['wetting_width_dx']
         group.add_argument('--wetting-width', type=float, default=None, dest='wetting_width',
                            help='Blending width δ of the contact-angle normal in units '
-                                'of dx, (0, 2 hdx - 0.5] (default: that largest value).')
+                                'of dx, (0, 2 hdx - 0.5] (default: '
+                                + ('that largest value' if ww is None else
+                                   f'{ww:g}, or that largest value if smaller') + ').')
         group.add_argument('--width', type=float, default=None,
                            help='Box width (periodic; default: the equilibrium base + 3 R0, '
                                 'at least 4 R0).')
@@ -179,6 +191,10 @@ class SessileDrop(MpsphCase):
         d = 2 * self.R0
         self.g = self.eo * self.sigma / ((self.rho_l - self.rho_g) * d * d) if self.eo else 0.0
         self.dx = self.R0 / self.nx
+        if self.wetting_width is None and self.defaults['wetting_width_dx'] is not None:
+            # the case's δ, or the scheme's largest where that is smaller (small hdx)
+            largest = self.scheme.get_kernel().radius_scale * self.scheme.hdx - 0.5
+            self.wetting_width = min(self.defaults['wetting_width_dx'], largest)
         t_cap = math.sqrt(self.rho_l * self.R0 ** 3 / self.sigma)
         self.t_end = 20 * t_cap if o.t_end is None else check_positive('t_end', o.t_end)
         self.c0 = self.mach_factor * max(math.sqrt(self.sigma / (self.rho_l * self.R0)),
@@ -235,6 +251,7 @@ class SessileDrop(MpsphCase):
                     width=self.width, height=self.H, substrate=self.substrate,
                     c0=self.c0, c_ratio=self.c_ratio,
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
+                    wetting_width_dx=round(self.scheme.blending_width() / self.dx, 9),
                     curvature_smoothing=self.scheme.curvature_smoothing,
                     normal_smoothing=self.scheme.normal_smoothing,
                     shift=self.scheme.shift,

@@ -164,7 +164,8 @@ SKIP = {('static_drop', 'ratio 1000', 40),
 # model choices whose default changed (or which were added) after rows of the case were
 # run: a row whose results lack one or hold another value than the case's current
 # default was run with a previous model (marked † in the report)
-MODEL_PARAMETERS = {'sessile_drop': ('wall_color_model', 'normal_smoothing', 'shift'),
+MODEL_PARAMETERS = {'sessile_drop': ('wall_color_model', 'normal_smoothing', 'shift',
+                                     'wetting_width_dx'),
                     'droplet_in_airflow': ('wall_color_model',)}
 WALL_ARRAYS = ('wall', 'hot', 'cold', 'side', 'substrate', 'lid')
 
@@ -262,14 +263,15 @@ def cell(res, key):
 
 def current_model(case):
     """``{parameter: value}`` of the case's ``MODEL_PARAMETERS`` as the case sets them now:
-    its scheme's defaults, overridden by the case's ``scheme_defaults``."""
+    its own ``defaults``, else its ``scheme_defaults``, else its scheme's defaults."""
     names = MODEL_PARAMETERS.get(case, ())
     if not names:
         return {}
     from mpsph.cli import load_case
     app = load_case(case)
     scheme = app().scheme
-    return {k: app.scheme_defaults.get(k, getattr(scheme, k)) for k in names}
+    own = {**getattr(app, 'defaults', {}), **app.scheme_defaults}
+    return {k: own[k] if k in own else getattr(scheme, k) for k in names}
 
 
 def write_report(table, outdir):

@@ -10,7 +10,8 @@ def row(variant, nx, params):
 
 
 def test_rows_of_an_older_model_are_marked(tmp_path):
-    now = {'wall_color_model': 'distance', 'normal_smoothing': True, 'shift': 2.0}
+    now = {'wall_color_model': 'distance', 'normal_smoothing': True, 'shift': 2.0,
+           'wetting_width_dx': 1.75}
     table = [row('theta 30', 10, dict(now, theta=30)),
              row('theta 30', 20, {'theta': 30})]
     V.write_report(table, str(tmp_path))
@@ -19,7 +20,7 @@ def test_rows_of_an_older_model_are_marked(tmp_path):
     assert lines[0].startswith('| theta 30 | 10 |')
     assert lines[1].startswith('| theta 30 † | 20 |')
     assert ('†: run with a previous model, before the current normal_smoothing = True, '
-            'shift = 2.0, wall_color_model = distance') in text
+            'shift = 2.0, wall_color_model = distance, wetting_width_dx = 1.75') in text
     V.write_report(table[:1], str(tmp_path))
     assert '†' not in (tmp_path / 'README.md').read_text()
     # a parameter only some variants have is not a model change

@@ -158,6 +158,17 @@ def test_static_drop_preset_laplace_starts_at_the_jump(tmp_path):
     assert abs(dp / 4.0 - 1.0) < 0.02, dp
 
 
+def configured_case(case, args, tmp_path):
+    """The case's Application at R0/Δx = 10 with its options consumed and its scheme
+    configured: no particles, no code generation."""
+    from mpsph.cli import load_case
+    app = load_case(case)()
+    app.set_args(['--nx', '10', '-d', str(tmp_path), '-q'] + args)
+    app._parse_command_line(force=True)
+    app._process_command_line()
+    return app
+
+
 @pytest.mark.parametrize('args, columns', [(['--theta', '50'], 62), (['--theta', '90'], 50)])
 def test_sessile_drop_axis_lies_between_lattice_columns(tmp_path, args, columns):
     """The box holds an even number of lattice columns (θ 50: 6.1 R0 would be 61), so
@@ -165,11 +176,7 @@ def test_sessile_drop_axis_lies_between_lattice_columns(tmp_path, args, columns)
     about it: a particle on the axis could only move along it (the run keeps the
     symmetry to round-off), and a drop spreading from the half-disc stacked that column
     into its apex (nx 20, 30°: height +3.9 %). Particles only: no code generation."""
-    from mpsph.cli import load_case
-    app = load_case('sessile_drop')()
-    app.set_args(['--nx', '10', '-d', str(tmp_path), '-q'] + args)
-    app._parse_command_line(force=True)
-    app._process_command_line()
+    app = configured_case('sessile_drop', args, tmp_path)
     liquid = next(pa for pa in app.create_particles() if pa.name == 'liquid')
     dx = app.dx
     assert round(app.width / dx) == columns
@@ -182,3 +189,16 @@ def test_sessile_drop_axis_lies_between_lattice_columns(tmp_path, args, columns)
                     np.round(liquid.y[liquid.x > axis] / dx, 9))
     assert len(left) + len(right) == liquid.get_number_of_particles()
     assert np.array_equal(left, right)
+
+
+@pytest.mark.parametrize('case, args, width', [
+    ('sessile_drop', [], 1.75), ('sessile_drop', ['--hdx', '1.0'], 1.5),
+    ('sessile_drop', ['--wetting-width', '2.5'], 2.5), ('droplet_in_airflow', [], 2.5)])
+def test_wetting_width_default_and_its_cap(tmp_path, case, args, width):
+    """The sessile drop's blending width is 1.75 Δx (at R0/Δx = 20 the largest, 2.5 Δx,
+    stops the 150° drop at 146.6°; docs/benchmarks, "Wetting"), or the scheme's largest,
+    2h − Δx/2, where that is smaller; ``--wetting-width`` decides; the air-driven droplet
+    keeps the largest. Options only: no code generation."""
+    app = configured_case(case, args, tmp_path)
+    assert app.scheme.blending_width() / app.dx == pytest.approx(width, rel=1e-12)
+    assert app.case_parameters()['wetting_width_dx'] == pytest.approx(width, rel=1e-12)
