@@ -128,20 +128,22 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     half-disc (90°: the drop spreads) and from a 30° cap of the same area (it recedes,
     overshoots and comes back). Measured (the case's defaults: density-weighted pressure,
     the wall colour from the distance to the interface continued at θ_D, smoothed
-    curvature and normals, the particle shift, the axis between two lattice columns; to
-    t = 10): 51.3° from 90° (height +1.4 %), 50.0° from 30° (+0.1 %); to t = 20 before
-    the shift (stop 22) 51.5° (+1.6 %) and 49.9° (−0.1 %), with the particles' own
-    normals 51.4° (+1.4 %) and 49.7° (−0.2 %), with the stop-18 wall colour (extension)
-    52.0° (+2.1 %) and 49.9° (+0.0 %): where the contact line stops depends on the way
-    there by a fraction of Δx per side at this resolution. The bounds asserted are those
-    with margin; the symmetry is exact (drift and angle difference 0.0 measured)."""
+    curvature and normals, the particle shift, the axis between two lattice columns, the
+    normal turned over δ = 1.75 Δx; to t = 10): 50.2° from 90° (height +0.5 %), 49.0° from
+    30° (+1.0 %); with δ = 2.5 Δx (stop 24) 51.3° (+1.4 %) and 50.0° (+0.1 %); to t = 20
+    before the shift (stop 22) 51.5° (+1.6 %) and 49.9° (−0.1 %), with the stop-18 wall
+    colour (extension) 52.0° (+2.1 %) and 49.9° (+0.0 %): where the contact line stops
+    depends on the way there by a fraction of Δx per side at this resolution. Asserted:
+    the goals (2°, 2 %) from 90°, 1.5° and 2 % from 30°; the symmetry to round-off (drift
+    and angle difference ≤ 3e-12 measured)."""
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path / 'from90')
     m = res['metrics']
     assert res['parameters']['curvature_smoothing'] and res['parameters']['normal_smoothing']
     assert res['parameters']['pressure'] == 'density_weighted'
     assert res['parameters']['shift'] == 2.0
-    assert abs(m['theta_fit'] - 50.0) < 3.5, m['theta_fit']
-    assert res['errors']['height'] < 0.04, res['errors']
+    assert res['parameters']['wetting_width_dx'] == 1.75
+    assert abs(m['theta_fit'] - 50.0) < 2.0, m['theta_fit']
+    assert res['errors']['height'] < 0.02, res['errors']
     # a symmetric start stays symmetric
     assert m['centroid_drift'] < 1e-6 and m['angle_asymmetry'] < 1e-3
     res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10', '--initial-angle', '30'],
