@@ -193,8 +193,8 @@ class SessileDrop(MpsphCase):
         self.dx = self.R0 / self.nx
         if self.wetting_width is None and self.defaults['wetting_width_dx'] is not None:
             # the case's δ, or the scheme's largest where that is smaller (small hdx)
-            largest = self.scheme.get_kernel().radius_scale * self.scheme.hdx - 0.5
-            self.wetting_width = min(self.defaults['wetting_width_dx'], largest)
+            self.wetting_width = min(self.defaults['wetting_width_dx'],
+                                     self.scheme.max_blending_width(dx=1.0))
         t_cap = math.sqrt(self.rho_l * self.R0 ** 3 / self.sigma)
         self.t_end = 20 * t_cap if o.t_end is None else check_positive('t_end', o.t_end)
         self.c0 = self.mach_factor * max(math.sqrt(self.sigma / (self.rho_l * self.R0)),

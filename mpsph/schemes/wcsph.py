@@ -404,11 +404,13 @@ class ThetaWCSPHScheme(Scheme):
     def h(self):
         return self.hdx * self.dx
 
-    def max_blending_width(self):
+    def max_blending_width(self, dx=None):
         """The largest δ: the distance from the wall surface at which the first
         layer of dummy particles (Δx/2 deep) leaves the kernel support; beyond it
-        a particle cannot measure its distance to the wall."""
-        return self.get_kernel().radius_scale * self.h - 0.5 * self.dx
+        a particle cannot measure its distance to the wall. For spacing ``dx``
+        (default: the scheme's)."""
+        dx = self.dx if dx is None else dx
+        return (self.get_kernel().radius_scale * self.hdx - 0.5) * dx
 
     def blending_width(self):
         """δ of the contact-angle correction: ``wetting_width`` or its largest value."""
