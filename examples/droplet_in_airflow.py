@@ -54,6 +54,9 @@ class DropletInAirflow(SessileDrop):
         o = self.options
         if o.eo:
             raise ParameterError("mpsph: droplet_in_airflow has no gravity (--eo must be 0)")
+        if not o.gas:
+            raise ParameterError("mpsph: droplet_in_airflow is driven by its gas (--no-gas "
+                                 "is the sessile drop's)")
         # the box: H = 3 R0, L = 8 R0 unless given
         o.width = 8.0 * o.radius if o.width is None else o.width
         o.height = 3.0 * o.radius if o.height is None else o.height

@@ -2,8 +2,8 @@
 
 A 2D liquid drop, started as a half-disc of radius R0 on a wall at y = 0, relaxes to the
 prescribed contact angle θ_D (Olejnik & Pozorski 2020 contact-angle normal,
-:class:`mpsph.equations.wetting.ContactAngleNormal`) in a resolved gas, in a box periodic
-in x with a lid at the top. Without gravity (``--eo 0``, default) the equilibrium is the
+:class:`mpsph.equations.wetting.ContactAngleNormal`) in a resolved gas (or without it,
+``--no-gas``), in a box periodic in x with a lid at the top. Without gravity (``--eo 0``, default) the equilibrium is the
 circular cap of the drop's area A (reference [D] in ``shared/reference``): R = √(A/(θ −
 sinθ cosθ)), base w = 2R sinθ, height h = R(1 − cosθ). With gravity (``--eo``, Eötvös
 number Eo = Δρ g d²/σ, d = 2 R0 the diameter of the half-disc of the drop's area) the
@@ -76,16 +76,27 @@ background pressure of 10 σ/R0 too) and the drops settle more slowly, further f
 (docs/benchmarks, "Wetting").
 
 The gas: the equilibrium shape does not depend on it without gravity (and only through
-Δρ with it); it sets how fast the drop gets there and damps it. A gas-free variant (the
-free surface's own CSF) is not included: its one-sided curvature on the lattice is too
-noisy (κR from 0.27 to 2.35 on the half-disc at R0/Δx = 10, even with smoothed normals)
-and the drop blew up by t ≈ 0.2. Defaults: R0 = 1, σ = 1,
+Δρ with it); it sets how fast the drop gets there and damps it. ``--no-gas`` runs the
+liquid alone: the free surface's CSF (:class:`mpsph.equations.interface.ColorGradientFreeSurface`,
+the empty space counting as colour 0, the force doubled since the particles carry half
+the band), the continuity density (a summed one is cut by the empty space; so no shift),
+the wall's colour from the distance to the free surface continued at θ_D
+(:class:`mpsph.equations.wetting.FreeSurfaceDistance`) and its pressure only where that
+colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`), no lid. It costs
+1/30 of the run with the gas, but the gas matters for stability: at R0/Δx = 10 the 90°
+half-disc holds to t = 20 at 93.6° (height +1.3 %), while the drops spreading to 30° and
+50° break up at t ≈ 7 (the free surface's colour gradient is not zero-order consistent:
+where the particles disorder, bulk particles get normals and curvatures), the 90° drop
+at R0/Δx = 20 at t = 11.6, and the 150° drop, retracting, jumps off the wall by t = 0.9
+(docs/benchmarks, "Wetting"). The contour of the gas-free drop is the c = 0.5 level of
+the liquid's unnormalised colour with the substrate's. Defaults: R0 = 1, σ = 1,
 ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:
 at Oh = 0.2 and R0/Δx = 20 the drop still rocks at t = 8), ρ_L/ρ_G = 10 and
 μ_L/μ_G = 10 (``--density-ratio``, ``--viscosity-ratio``), c0 = 10 × the larger of the
 capillary velocity √(σ/(ρ_L R0)) and √(g R0), the gas c0 × √(ρ_L/ρ_G) (equal stiffness),
 t_end = 20 √(ρ_L R0³/σ). ``--nx`` is R0/Δx.
 """
+import argparse
 import math
 
 import numpy as np
@@ -119,6 +130,17 @@ class SessileDrop(MpsphCase):
     # (docs/benchmarks, "Wetting")
     scheme_defaults = {'curvature_smoothing': True, 'pressure': 'density_weighted',
                        'normal_smoothing': True, 'shift': 2.0}
+
+    def case_scheme_defaults(self):
+        d = dict(self.scheme_defaults)
+        if not self.options.gas:
+            # a free surface: the liquid alone (its values: configure_scheme), the
+            # continuity density (a summed one is cut by the empty space) and so no
+            # shift (it needs the summed density)
+            from mpsph.schemes import Phase
+            d.update(phases=[Phase('liquid', 1, 1, 1)], walls=['substrate'],
+                     sigma={('liquid', None): 1.0}, density='continuity', shift=0.0)
+        return d
 
     def add_case_options(self, group):
         d = self.defaults
@@ -166,6 +188,10 @@ class SessileDrop(MpsphCase):
                                 'the contact line back).')
         group.add_argument('--t-end', type=float, default=None, dest='t_end',
                            help='End time (default 20 √(ρ_L R0³/σ)).')
+        group.add_argument('--gas', action=argparse.BooleanOptionalAction, default=True,
+                           help='Resolve the gas (default); --no-gas: the liquid alone, '
+                                'with the free surface\'s CSF (no lid, the wall colour '
+                                'extended along n).')
 
     def consume_case_options(self):
         o = self.options
@@ -184,6 +210,7 @@ class SessileDrop(MpsphCase):
         c_ratio = math.sqrt(self.ratio) if o.c_ratio is None else o.c_ratio
         self.c_ratio = check_range('c_ratio', c_ratio, lo=0.1, hi=100.0)
         self.substrate = o.substrate
+        self.gas = bool(o.gas)
         self.wetting_width = (None if o.wetting_width is None else
                               check_positive('wetting_width', o.wetting_width))
         self.mu_l = self.oh * math.sqrt(self.rho_l * self.sigma * self.R0)
@@ -249,6 +276,7 @@ class SessileDrop(MpsphCase):
                     viscosity_ratio=self.mu_ratio, g=self.g,
                     capillary_length=self.capillary_length() if self.g else None,
                     width=self.width, height=self.H, substrate=self.substrate,
+                    gas=self.gas,
                     c0=self.c0, c_ratio=self.c_ratio,
                     t_end=self.t_end, wetting_width=self.scheme.blending_width(),
                     wetting_width_dx=round(self.scheme.blending_width() / self.dx, 9),
@@ -271,9 +299,14 @@ class SessileDrop(MpsphCase):
                   Phase('gas', self.rho_g, self.mu_l / self.mu_ratio, self.c0 * self.c_ratio)]
         times = list(np.linspace(self.t_end / N_OUTPUTS, self.t_end, N_OUTPUTS))
         ww = None if self.wetting_width is None else self.wetting_width * self.dx
-        self.scheme.configure(phases=phases, dx=self.dx, gravity=(0, -self.g, 0),
+        walls, sigma = ['substrate', 'lid'], {('liquid', 'gas'): self.sigma}
+        if not self.gas:
+            # the free surface: its CSF and no lid (case_scheme_defaults: its density)
+            phases, walls, sigma = phases[:1], ['substrate'], {('liquid', None): self.sigma}
+        self.scheme.configure(phases=phases, walls=walls, dx=self.dx,
+                              gravity=(0, -self.g, 0),
                               pressure_gradient=self.pressure_gradient(),
-                              sigma={('liquid', 'gas'): self.sigma},
+                              sigma=sigma,
                               contact_angle={'substrate': self.theta}, wetting_width=ww,
                               slip_walls=['substrate'] if self.substrate == 'slip' else [],
                               tf=self.t_end, pfreq=10 ** 9)
@@ -297,7 +330,8 @@ class SessileDrop(MpsphCase):
         p_drop = (self.rho_g * self.g * self.H + self.sigma / R - self.rho_l * self.g * y)
         p = np.where(drop, p_drop, p)
         arrays = []
-        for name, sel in (('liquid', drop), ('gas', fluid & ~drop)):
+        phases = (('liquid', drop), ('gas', fluid & ~drop)) if self.gas else (('liquid', drop),)
+        for name, sel in phases:
             rho = self.scheme.density_for_pressure(name, p[sel])
             arrays.append(self.scheme.make_phase_array(
                 name, x=x[sel], y=y[sel], rho=rho, **self.initial_velocity(name, y[sel])))
@@ -306,8 +340,9 @@ class SessileDrop(MpsphCase):
         normal, depth = plane_wall_geometry(x[below], y[below], z, (0, 0, 0), (0, 1, 0))
         arrays.append(self.scheme.make_wall_array('substrate', x=x[below], y=y[below],
                                                   normal=normal, depth=depth))
-        above = y > self.H
-        arrays.append(self.scheme.make_wall_array('lid', x=x[above], y=y[above]))
+        if self.gas:
+            above = y > self.H
+            arrays.append(self.scheme.make_wall_array('lid', x=x[above], y=y[above]))
         return arrays
 
     def pressure_gradient(self):
@@ -348,7 +383,11 @@ class SessileDrop(MpsphCase):
         series, prev = [], None
         for _, files in output_steps(self.output_files).items():
             data = load_step(files)
-            arrays = [data['arrays'][n] for n in ('liquid', 'gas')]
+            # without gas: the liquid's colour, unnormalised, with the substrate's colour
+            # (the empty space counts 0; the wall under the drop continues it)
+            names, method = ((('liquid', 'gas'), 'shepard') if p.get('gas', True)
+                             else (('liquid', 'substrate'), 'sph'))
+            arrays = [data['arrays'][n] for n in names]
             if centre is not None:
                 xc = centre(float(data['solver_data']['t']))
             else:
@@ -362,7 +401,7 @@ class SessileDrop(MpsphCase):
             for pa in arrays:
                 pa.x[:] = np.mod(pa.x - shift, L)
             _, _, _, lines = interface_lines(arrays, 'color', (0, L), (0, p['height']), dx,
-                                             periodic=(True, False))
+                                             periodic=(True, False), method=method)
             line = drop_contour(lines)
             h, base = height_and_base(line)
             s = {'t': float(data['solver_data']['t']), 'height': h, 'base': base,

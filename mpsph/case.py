@@ -72,11 +72,16 @@ class MpsphCase(Application):
         lo, hi = self.nx_range
         self.nx = int(check_range('nx', self.options.nx, lo=lo, hi=hi))
         # PySPH has let the scheme consume its own options first
-        unset = {k: v for k, v in self.scheme_defaults.items()
+        unset = {k: v for k, v in self.case_scheme_defaults().items()
                  if getattr(self.options, k, None) is None}
         if unset:
             self.scheme.configure(**unset)
         self.consume_case_options()
+
+    def case_scheme_defaults(self):
+        """The scheme options this run's case sets where the command line leaves them
+        unset (``scheme_defaults``; a case may make them depend on its own options)."""
+        return dict(self.scheme_defaults)
 
     def consume_case_options(self):
         pass

@@ -60,6 +60,42 @@ def test_scheme_parameters(kw, pattern):
         ThetaWCSPHScheme(two_phases(), **kw)
 
 
+def one_phase():
+    return [Phase('a', 1, 0.1, 10)]
+
+
+@pytest.mark.parametrize('kw, pattern', [
+    # a free surface's density: a summed Θ is cut at it (and Shepard's stays put)
+    (dict(), "free surface .* needs density='continuity'"),
+    (dict(density='mass'), "needs density='continuity'"),
+    (dict(density='continuity', free_surface=False, sigma={('a', None): 1.0}),
+     r"sigma \(phase, None\), needs free_surface=True"),
+    (dict(density='continuity', sigma={(None, 'a'): 1.0}), r"\(phase, None\) for a free"),
+    (dict(density='continuity', sigma={('a', None): 1.0}, walls=['w'],
+          contact_angle={'w': 30.0}, wall_color_model='extension'),
+     "a free surface's wall colour is the 'distance' model"),
+])
+def test_free_surface_parameters(kw, pattern):
+    with pytest.raises(ParameterError, match=pattern):
+        ThetaWCSPHScheme(one_phase(), **{'dx': 0.01, **kw})
+
+
+def test_a_free_surface_with_its_surface_tension_builds():
+    s = ThetaWCSPHScheme(one_phase(), dx=0.01, density='continuity', walls=['w'],
+                         sigma={('a', None): 1.0}, contact_angle={'w': 30.0})
+    eqs = {g.name: [type(e).__name__ for e in g.equations] for g in s.get_equations()}
+    assert 'ColorGradientFreeSurface' in eqs['density_normal']
+    assert eqs['wall_color'] == ['WallColorSignedDistance']
+    assert 'FreeSurfaceDistance' in eqs['forces'] and 'InterfaceDistance' not in eqs['forces']
+    assert eqs['walls'] == ['WallExtrapolationAdami', 'WallPressureFreeSurface']
+    csf = [e for g in s.get_equations() for e in g.equations
+           if type(e).__name__ == 'SurfaceForceCSF'][0]
+    assert csf.coeff == 2.0                 # 2σ/ρ0: the particles carry half the band
+    # the capillary limit with Brackbill's mean density of liquid and nothing, ρ0/2
+    assert s.dt_limits()['capillary'] == pytest.approx(
+        0.25 * (0.5 * 0.015 ** 3 / (2 * 3.141592653589793)) ** 0.5)
+
+
 def test_duplicate_names_and_no_phases():
     with pytest.raises(ParameterError, match='unique'):
         ThetaWCSPHScheme([Phase('a', 1, 1, 1), Phase('a', 2, 1, 1)], dx=0.1)

@@ -69,38 +69,6 @@ class MassDensitySummation(Equation):
         d_theta[d_idx] = d_rho[d_idx] / d_m[d_idx]
 
 
-class ShepardNumberDensity(Equation):
-    r"""**Shepard-corrected number density for a free surface (single phase)**
-
-    The lecture: for a free surface "no need for other fluid (air) ...
-    corrected kernel used (Shepard correction) to ensure consistency":
-
-    .. math::
-
-        \Theta_a = \frac{\sum_b W_{ab}}{\sum_b W_{ab}\, m_b/\rho_b^{\,n}},
-        \qquad \rho_a = m_a \Theta_a ,
-
-    with :math:`\rho_b^{\,n}` the density of the previous evaluation. In the
-    bulk the denominator is 1 to within the kernel sum error; at a free
-    surface it restores the density that the truncated kernel loses.
-
-    Properties: ``d_theta``, ``d_shep``, ``d_rho``, ``d_m``, ``s_m``, ``s_rho``.
-    """
-
-    def initialize(self, d_idx, d_theta, d_shep):
-        d_theta[d_idx] = 0.0
-        d_shep[d_idx] = 0.0
-
-    def loop(self, d_idx, d_theta, d_shep, s_idx, s_m, s_rho, WIJ):
-        d_theta[d_idx] += WIJ
-        d_shep[d_idx] += WIJ * s_m[s_idx] / s_rho[s_idx]
-
-    def post_loop(self, d_idx, d_theta, d_shep, d_rho, d_m):
-        if d_shep[d_idx] > 1e-12:
-            d_theta[d_idx] = d_theta[d_idx] / d_shep[d_idx]
-        d_rho[d_idx] = d_m[d_idx] * d_theta[d_idx]
-
-
 class ContinuityNumberDensity(Equation):
     r"""**Continuity equation in the zero-order-consistent form**
 

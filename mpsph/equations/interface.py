@@ -93,6 +93,66 @@ class ColorGradientNumberDensity(Equation):
         d_nz[d_idx] *= vol
 
 
+class ColorGradientFreeSurface(Equation):
+    r"""**Colour gradient and colour of a free surface (no second phase)**
+
+    The lecture's colour gradient [Pozorski2023]_ in its original form, over the
+    particles there are (the liquid, colour 1, and the wetting walls, colour
+    :math:`c_w`), the empty space beyond the free surface counting as colour 0:
+
+    .. math::
+
+        \mathbf{n}_a = \sum_b c_b\,\nabla_a W_{ab}\,V, \qquad
+        \tilde c_a = \sum_b c_b\,W_{ab}\,V,
+
+    so :math:`\mathbf{n} = \nabla\tilde c`, the gradient of the smoothed colour
+    :math:`\tilde c` (kept in ``cs`` for the wall colour's extension). It is the
+    two-phase difference form of :class:`ColorGradientNumberDensity` with the gas
+    particles taken away: their share :math:`-\sum_{gas}\nabla_a W_{ab} V_b`
+    equals :math:`\sum_{liquid}\nabla_a W_{ab}V_b` where the support is full.
+    Only the liquid's half of the interface band carries particles, so
+    :math:`\delta_S = |\mathbf{n}|` integrates across it to ½ (tested on a flat
+    surface), and the free surface's CSF force is doubled (the scheme gives
+    :class:`SurfaceForceCSF` 2σ). That matches the pressure term,
+    whose truncated sum pushes a surface particle out with twice its pressure
+    times the same :math:`\nabla\tilde c`: the Laplace balance holds particle by
+    particle. No zero-order renormalisation (the bulk's :math:`\mathbf{n}` is the
+    lattice's sampling error, below the threshold of
+    :class:`UnitNormalThreshold`).
+
+    The volume is the lattice's, :math:`V = \Delta x^d` for every neighbour (as in
+    :class:`mpsph.equations.shifting.InterfaceShiftVelocity`): Θ is summed in the same
+    neighbour pass, so the neighbours' :math:`1/\Theta_b` are not yet known there, and
+    the weakly compressible liquid's volumes differ from it by ~(σ/R)/(ρc0²).
+
+    Parameters
+    ----------
+    volume : float
+        The particle volume V = Δx^d, > 0.
+
+    Properties: ``d_nx, d_ny, d_nz``, ``d_cs``, ``s_color``.
+    """
+
+    def __init__(self, dest, sources, volume):
+        self.volume = volume
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_nx, d_ny, d_nz, d_cs, d_cden):
+        d_nx[d_idx] = 0.0
+        d_ny[d_idx] = 0.0
+        d_nz[d_idx] = 0.0
+        d_cs[d_idx] = 0.0
+        d_cden[d_idx] = 0.0
+
+    def loop(self, d_idx, d_nx, d_ny, d_nz, d_cs, d_cden, s_idx, s_color, DWIJ, WIJ, XIJ):
+        cv = s_color[s_idx] * self.volume
+        d_nx[d_idx] += cv * DWIJ[0]
+        d_ny[d_idx] += cv * DWIJ[1]
+        d_nz[d_idx] += cv * DWIJ[2]
+        d_cs[d_idx] += cv * WIJ
+        d_cden[d_idx] -= cv * (XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2])
+
+
 class UnitNormalThreshold(Equation):
     r"""**Unit normal with a reliability threshold** (after [Morris2000]_)
 

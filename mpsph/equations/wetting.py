@@ -265,6 +265,28 @@ class WallPressureColorWeighted(Equation):
 
 
 
+class WallPressureFreeSurface(Equation):
+    r"""**A wetting wall's pressure beside a free surface: the liquid's where its colour is**
+
+    :class:`WallPressureColorWeighted` with the empty space's pressure 0 for the second
+    phase's: after :class:`mpsph.equations.walls.WallExtrapolationAdami` (same group,
+    after it), whose Shepard average is the liquid's pressure :math:`P_1`,
+
+    .. math::
+
+        p_w \leftarrow c_w\,p_w ,
+
+    so that a dummy particle under the empty space beside a contact line (colour 0)
+    does not push the liquid with the liquid's pressure. Without it the 90° gas-free
+    drop's feet were pushed in and lifted off the wall (R0/Δx = 10, t = 1).
+
+    Properties: ``d_p``, ``d_color``.
+    """
+
+    def post_loop(self, d_idx, d_p, d_color):
+        d_p[d_idx] *= d_color[d_idx]
+
+
 class InterfaceDistance(Equation):
     r"""**Signed distance from a particle to the colour interface along its normal**
 
@@ -325,6 +347,47 @@ class InterfaceDistance(Equation):
         if d_pgx[d_idx] > -1e9 and d_plx[d_idx] < 1e9:
             d_phi[d_idx] = -0.5 * (d_pgx[d_idx] + d_plx[d_idx])
             d_phiw[d_idx] = 1.0
+
+class FreeSurfaceDistance(Equation):
+    r"""**Signed distance from a particle to its free surface, from the smoothed colour**
+
+    The free surface's stand-in for :class:`InterfaceDistance` (which needs the gas
+    side's colour-0 front): the smoothed colour :math:`\tilde c` and its gradient
+    :math:`\mathbf{n} = \nabla\tilde c`
+    (:class:`mpsph.equations.interface.ColorGradientFreeSurface`) give the distance to
+    the :math:`\tilde c = \frac12` level to first order,
+
+    .. math::
+
+        \phi_a = \frac{\tilde c_a - \frac12}{|\mathbf{n}_a|}
+        \qquad (N_a = 1,\ |\tilde c_a - \tfrac12| < 0.4),
+
+    signed positive in the liquid; ``phiw`` = 1 there, else 0. Deeper particles
+    (:math:`\tilde c \to 1`, :math:`|\mathbf{n}| \to 0`) would overestimate it:
+    they are left out, so the surface's first rows give the wall its colour
+    (:class:`WallColorSignedDistance`). Tested on a flat surface
+    (``tests/equations/test_wetting.py``).
+
+    Why not the free surface's extension of :math:`\tilde c` (as
+    :class:`WallColorExtrapolation` does for the colour): the wall colour enters
+    :math:`\tilde c` of the liquid beside it, so a dip of the wall's colour under the
+    drop gives those particles a normal, whose extension deepens the dip. Measured on
+    the gas-free sessile drop (R0/Δx = 10): holes of colour 0 in the wall under the
+    drop by t = 5, and the drop broke up (θ_D = 30° and 50°, t ≈ 7); with this
+    distance a wall particle with no free-surface particle in its support takes the
+    liquid's colour 1.
+
+    Properties: ``d_phi``, ``d_phiw``, ``d_cs``, ``d_nmag``, ``d_nflag``.
+    """
+
+    def post_loop(self, d_idx, d_phi, d_phiw, d_cs, d_nmag, d_nflag):
+        d_phi[d_idx] = 0.0
+        d_phiw[d_idx] = 0.0
+        c = d_cs[d_idx] - 0.5
+        if d_nflag[d_idx] > 0.5 and d_nmag[d_idx] > 1e-12 and c < 0.4 and c > -0.4:
+            d_phi[d_idx] = c / d_nmag[d_idx]
+            d_phiw[d_idx] = 1.0
+
 
 class WallColorSignedDistance(Equation):
     r"""**Colour of a wetting wall's dummy particles from the continued interface's distance**

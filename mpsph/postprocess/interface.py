@@ -44,12 +44,15 @@ def phase_statistics(pa):
     return {'area': area, 'xc': mean('x'), 'yc': mean('y'), 'uc': mean('u'), 'vc': mean('v')}
 
 
-def colour_grid(arrays, prop, xlim, ylim, dx, per_dx=4, max_cells=2048, periodic=False):
+def colour_grid(arrays, prop, xlim, ylim, dx, per_dx=4, max_cells=2048, periodic=False,
+                method='shepard'):
     """``prop`` of ``arrays`` on a grid of about ``per_dx`` cells per spacing ``dx``
-    (at most ``max_cells`` along a side): ``(X, Y, C)``."""
+    (at most ``max_cells`` along a side): ``(X, Y, C)``. ``method``: the Interpolator's;
+    ``'sph'`` (Σ c m/ρ W, not normalised) for a free surface, beyond which the empty
+    space counts as colour 0."""
     n = [min(max_cells, max(16, int(round(per_dx * (hi - lo) / dx))))
          for lo, hi in (xlim, ylim)]
-    return grid_field(arrays, prop, xlim, ylim, n, periodic=periodic)
+    return grid_field(arrays, prop, xlim, ylim, n, periodic=periodic, method=method)
 
 
 def is_closed(line, tol=1e-12):

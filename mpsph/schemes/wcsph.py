@@ -39,11 +39,11 @@ from pysph.sph.scheme import Scheme
 
 from mpsph.equations.density import (
     ContinuityNumberDensity, DensityDiffusionMolteni, MassDensitySummation,
-    NumberDensitySummation, ShepardNumberDensity)
+    NumberDensitySummation)
 from mpsph.equations.eos import BulkViscousPressure, TaitEOSPhase
 from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
-    ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
+    ColorGradientFreeSurface, ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
     NormalSmoothing, SurfaceForceCSF, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
@@ -51,7 +51,8 @@ from mpsph.equations.momentum import (
 from mpsph.equations.shifting import InterfaceShiftVelocity
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.equations.wetting import (ContactAngleNormal, InterfaceDistance,
-                                     WallColorExtrapolation, WallColorSignedDistance,
+                                     FreeSurfaceDistance, WallColorExtrapolation,
+                                     WallPressureFreeSurface, WallColorSignedDistance,
                                      WallPressureColorWeighted)
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
@@ -146,6 +147,10 @@ class ThetaWCSPHScheme(Scheme):
         Initial particle spacing (sets h = hdx·dx and the time-step limits).
     sigma : dict
         ``{(phase_a, phase_b): σ}``; at most one interface with σ > 0.
+        ``{(phase, None): σ}``: the free surface of a single phase (no gas
+        particles; ``free_surface``), whose colour gradient counts the empty
+        space as colour 0 (:class:`mpsph.equations.interface.ColorGradientFreeSurface`)
+        and whose CSF force is doubled (the particles carry half the band).
     contact_angle : dict
         ``{wall: θ_D}`` in degrees, 0 < θ_D < 180, measured through the first
         phase of the σ interface: the wall's contact angle
@@ -235,8 +240,15 @@ class ThetaWCSPHScheme(Scheme):
         pressure); T is integrated by the predictor-corrector step. Its
         time-step limit is 0.125 h²ρ0c_p/k.
     free_surface : bool
-        Single phase only: Shepard-corrected Θ for a free surface (default:
-        on for one phase).
+        Single phase only: the fluid has a free surface (default: on for one
+        phase). Its density then comes from the continuity equation
+        (``density='continuity'``, required): a Θ summed over the particles is
+        cut by the empty space beyond the surface, and its Shepard correction,
+        Θ_a = Σ_b W_ab / Σ_b W_ab/Θ_b, is a weighted mean of the neighbours' Θ
+        that stays at its initial value however the fluid is compressed
+        (measured on the gas-free sessile drop: every particle's pressure the
+        same to round-off for 68 steps while the drop collapsed). The walls
+        keep their lattice Θ = 1/Δx^d.
     pressure : str
         'theta' (the lecture's (p_a/Θ_a² + p_b/Θ_b²), default) or
         'density_weighted' (Adami et al. 2013's ρ-weighted inter-particle
@@ -346,11 +358,12 @@ class ThetaWCSPHScheme(Scheme):
         self.interface = None
         active = {}
         for key, value in self.sigma.items():
-            if len(key) != 2 or key[0] == key[1]:
+            if len(key) != 2 or key[0] == key[1] or key[0] is None:
                 raise ParameterError(
-                    f"mpsph: sigma keys are pairs of two different phases (got {key!r})")
+                    f"mpsph: sigma keys are pairs of two different phases, or "
+                    f"(phase, None) for a free surface (got {key!r})")
             for n in key:
-                if n not in names:
+                if n is not None and n not in names:
                     raise ParameterError(
                         f"mpsph: unknown phase {n!r} in sigma; phases are {names}")
             s = check_non_negative(f'sigma{tuple(key)}', value)
@@ -365,11 +378,21 @@ class ThetaWCSPHScheme(Scheme):
             self.interface = (a, b, s)
         # free_surface=None means: on for a single phase (resolved anew on
         # every configure, so a reconfigured scheme does not keep a stale value)
-        self.shepard = (len(self.phases) == 1 if self.free_surface is None
-                        else bool(self.free_surface))
-        if self.shepard and len(self.phases) > 1:
+        self.has_free_surface = (len(self.phases) == 1 if self.free_surface is None
+                                 else bool(self.free_surface))
+        if self.has_free_surface and len(self.phases) > 1:
             raise ParameterError(
                 "mpsph: free_surface=True needs a single phase (no air phase)")
+        if self.has_free_surface and self.density != 'continuity':
+            raise ParameterError(
+                f"mpsph: a free surface (a single phase, free_surface=True) needs "
+                f"density='continuity': a summed density is cut by the empty space "
+                f"beyond it (got density={self.density!r}; free_surface=False for a "
+                f"closed box)")
+        if self.free_surface_tension() and not self.has_free_surface:
+            raise ParameterError(
+                "mpsph: surface tension on a free surface, sigma (phase, None), needs "
+                "free_surface=True (a single phase)")
         for w, theta in self.contact_angle.items():
             if w not in self.walls:
                 raise ParameterError(
@@ -380,6 +403,12 @@ class ThetaWCSPHScheme(Scheme):
             raise ParameterError(
                 "mpsph: contact_angle needs surface tension (a sigma > 0 interface)")
         check_choice('wall_color_model', self.wall_color_model, WALL_COLOR_MODELS)
+        if (self.contact_angle and self.wall_color and self.wall_color_model == 'extension'
+                and self.free_surface_tension()):
+            raise ParameterError(
+                "mpsph: a free surface's wall colour is the 'distance' model (the "
+                "'extension' of its smoothed colour feeds back on itself and broke the "
+                "gas-free sessile drop up; got wall_color_model='extension')")
         if (self.contact_angle and self.wall_color and self.wall_color_model == 'distance'
                 and self.dx is None):
             raise ParameterError("mpsph: wall_color_model 'distance' needs the particle "
@@ -389,6 +418,10 @@ class ThetaWCSPHScheme(Scheme):
                         hi=self.max_blending_width(), lo_open=True)
         self.fluids = names
         self.solids = list(self.walls)
+
+    def free_surface_tension(self):
+        """Whether the σ interface is a free surface, sigma ``{(phase, None): σ}``."""
+        return self.interface is not None and self.interface[1] is None
 
     def shifted(self, name):
         """Whether phase ``name`` is shifted (``shift`` > 0: the interface's phases)."""
@@ -449,7 +482,8 @@ class ThetaWCSPHScheme(Scheme):
                                         (max(mus) - min(mus)))
         if self.interface is not None:
             a, b, s = self.interface
-            rho_bar = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
+            # Brackbill's mean density; a free surface: half the liquid's (no gas)
+            rho_bar = 0.5 * (self.phase(a).rho0 + (self.phase(b).rho0 if b else 0.0))
             lim['capillary'] = 0.25 * math.sqrt(rho_bar * h ** 3 / (2 * math.pi * s))
         return lim
 
@@ -552,6 +586,10 @@ class ThetaWCSPHScheme(Scheme):
         rho = ph.rho0 if rho is None else rho
         values = dict(m=rho * self.dx ** self.dim, h=self.h, rho=rho,
                       mu=ph.mu, theta=1.0 / self.dx ** self.dim, color=color)
+        if self.free_surface_tension() and name == self.interface[0]:
+            # the smoothed colour's bulk value, which the wetting walls' colour reads
+            # before the first colour gradient (else the wall starts as empty space)
+            values['cs'] = 1.0
         return self._make_array(name, n, values, coords)
 
     def lattice_theta(self):
@@ -604,8 +642,8 @@ class ThetaWCSPHScheme(Scheme):
             props = list(FLUID_PROPS)
             if self.interface is not None and name in self.interface[:2]:
                 props += INTERFACE_PROPS
-            if self.shepard:
-                props.append('shep')
+                if self.free_surface_tension():
+                    props.append('cs')
             if self.transpose_active():
                 props += VISCOUS_TRANSPOSE_PROPS
             if self.bulk_viscosity > 0:
@@ -619,14 +657,15 @@ class ThetaWCSPHScheme(Scheme):
             if self.shifted(name):
                 props += SHIFT_PROPS
             return props
+        props = list(WALL_PROPS)
         if self.thermal is not None:
-            return WALL_PROPS + THERMAL_WALL_PROPS
+            return props + THERMAL_WALL_PROPS
         if name in self.contact_angle:
             extra = WALL_COLOR_PROPS if self.wall_color else []
             if self.wall_color and self.wall_color_model == 'distance':
                 extra = extra + DISTANCE_WALL_PROPS
-            return WALL_PROPS + WETTING_WALL_PROPS + extra
-        return list(WALL_PROPS)
+            return props + WETTING_WALL_PROPS + extra
+        return props
 
     def _output_props(self, name):
         if name in self.fluids:
@@ -635,8 +674,12 @@ class ThetaWCSPHScheme(Scheme):
             if self.thermal is not None:
                 extra += ['T', 'qw']
             return OUTPUT_PROPS + extra
-        return ['x', 'y', 'z', 'u', 'v', 'w', 'p', 'theta', 'm', 'h', 'rho',
-                'pid', 'gid', 'tag']
+        props = ['x', 'y', 'z', 'u', 'v', 'w', 'p', 'theta', 'm', 'h', 'rho',
+                 'pid', 'gid', 'tag']
+        if self.free_surface_tension() and self.wall_color and name in self.contact_angle:
+            # the free surface's contour meets the wall through the wall's colour
+            props.append('color')
+        return props
 
     def setup_properties(self, particles, clean=True):
         """Add the properties this scheme needs (arrays made elsewhere)."""
@@ -695,7 +738,8 @@ class ThetaWCSPHScheme(Scheme):
         everything = fluids + walls
         gx, gy, gz = self.gravity
         st = self.interface
-        st_phases = list(st[:2]) if st else []
+        free = self.free_surface_tension()
+        st_phases = [n for n in st[:2] if n is not None] if st else []
 
         # walls that take part in the colour gradient and curvature sums
         color_walls = [w for w in walls if w in self.contact_angle] if self.wall_color else []
@@ -719,10 +763,7 @@ class ThetaWCSPHScheme(Scheme):
         for ph in self.phases:
             name = ph.name
             if self.density == 'summation':
-                if self.shepard:
-                    g1.append(ShepardNumberDensity(dest=name, sources=everything))
-                else:
-                    g1.append(NumberDensitySummation(dest=name, sources=everything))
+                g1.append(NumberDensitySummation(dest=name, sources=everything))
             elif self.density == 'mass':
                 g1.append(MassDensitySummation(dest=name, sources=everything))
             g1.append(TaitEOSPhase(dest=name, sources=None, rho0=ph.rho0,
@@ -731,12 +772,19 @@ class ThetaWCSPHScheme(Scheme):
                 g1.append(BulkViscousPressure(dest=name, sources=everything,
                                               nu_b=self.bulk_viscosity))
             if name in st_phases:
-                g1.append(ColorGradientNumberDensity(dest=name, sources=st_phases + color_walls,
-                                                      dim=self.dim))
+                if free:
+                    g1.append(ColorGradientFreeSurface(
+                        dest=name, sources=st_phases + color_walls, volume=self.dx ** self.dim))
+                else:
+                    g1.append(ColorGradientNumberDensity(
+                        dest=name, sources=st_phases + color_walls, dim=self.dim))
                 g1.append(UnitNormalThreshold(dest=name, sources=None,
                                               epsilon=self.normal_epsilon))
-        for w in walls:
-            g1.append(NumberDensitySummation(dest=w, sources=everything))
+        if not self.has_free_surface:
+            # beside a free surface the walls keep their lattice Θ: a sum would be cut
+            # by the empty space too (a dummy particle under a contact line then
+            # weighs 1.3 × its volume in the fluid's sums)
+            g1 += [NumberDensitySummation(dest=w, sources=everything) for w in walls]
         for w in color_walls:
             # the wall's own normal: its colour gradient from the fluid (zero where no
             # fluid is near), turned to the contact angle below (α = 1 inside the wall)
@@ -769,7 +817,9 @@ class ThetaWCSPHScheme(Scheme):
         g2 = [WallExtrapolationAdami(dest=w, sources=fluids, gx=gx, gy=gy, gz=gz)
               for w in walls]
         # ... a wetting wall's pressure jump where its colour has it
-        g2 += [WallPressureColorWeighted(dest=w, sources=st_phases) for w in color_walls]
+        # ... beside a free surface, the liquid's pressure where its colour is
+        wall_p = WallPressureFreeSurface if free else WallPressureColorWeighted
+        g2 += [wall_p(dest=w, sources=None if free else st_phases) for w in color_walls]
         if g2:
             groups.append(Group(equations=g2, real=False, name='walls'))
         th = self.thermal
@@ -821,14 +871,18 @@ class ThetaWCSPHScheme(Scheme):
                 g3.append(InterfaceLength(dest=name, sources=None))
                 if color_walls and self.wall_color_model == 'distance':
                     # for the next evaluation's wall colour, from the final n̂
-                    g3.append(InterfaceDistance(dest=name, sources=st_phases,
+                    g3.append(FreeSurfaceDistance(dest=name, sources=None) if free else
+                              InterfaceDistance(dest=name, sources=st_phases,
                                                 lateral=1.5 * self.dx))
                 a, b, s = st
-                if self.csf_density_scaling:
+                if self.csf_density_scaling and not free:
                     rho_mean = 0.5 * (self.phase(a).rho0 + self.phase(b).rho0)
                 else:
                     rho_mean = ph.rho0
-                g3.append(SurfaceForceCSF(dest=name, sources=None, sigma=s,
+                # a free surface's particles carry half the band (its δ integrates
+                # to ½): twice the force per particle gives the whole jump σκ
+                g3.append(SurfaceForceCSF(dest=name, sources=None,
+                                          sigma=2 * s if free else s,
                                           rho_mean=rho_mean, smoothed=smooth))
             if self.shifted(name):
                 g3.append(InterfaceShiftVelocity(

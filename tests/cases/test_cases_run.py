@@ -47,7 +47,8 @@ VARIANTS = [('static_drop', ['--density', 'continuity']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
             ('heated_cavity', ['--ga', '0.2']), ('heated_cavity', ['--scheme', 'wcsph']),
             ('rayleigh_taylor', ['--linear']),
-            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip'])]
+            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip']),
+            ('sessile_drop', ['--no-gas'])]
 
 
 @pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--walls', 'ghost', '--correction',
@@ -92,7 +93,8 @@ def real_sorted(pa):
      ('drop', 'matrix')),
     ('cavity', ['--nx', '10', '--max-steps', '20'], ('fluid',)),
     ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
-    ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas'))])
+    ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas')),
+    ('sessile_drop', ['--nx', '8', '--max-steps', '50', '--no-gas'], ('liquid',))])
 def test_opencl_matches_openmp(case, args, names, tmp_path):
     """Same particles, double precision: fields agree to <= 1e-8 after 50 steps (static
     drop, WCSPH; rising bubble: gravity, slip and no-slip walls, 10:1) and 20 steps

@@ -152,3 +152,32 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     assert abs(m['theta_fit_t'][0] - 30.0) < 2.0, m['theta_fit_t'][0]
     assert abs(m['theta_fit'] - 50.0) < 1.5, m['theta_fit']
     assert res['errors']['height'] < 0.02, res['errors']
+
+
+def test_sessile_drop_without_gas_holds_the_half_disc_and_breaks_up_when_it_spreads(tmp_path):
+    """The gas-free drop (``--no-gas``: the free surface's CSF, the continuity density,
+    no shift), R0/Δx = 10. Measured: at θ_D = 90° the half-disc stays on the wall to
+    t = 20 at 93.6° (spread 1.2°; height +1.3 %, base −4.6 %: the one-sided band's
+    curvature lies Δx inside the surface), in 5 340 steps of 158 particles (6 s, against
+    195 s with the gas); spreading to 50° it breaks up at t = 7.0 (normals flagged in
+    the bulk where the particles disorder: the free surface's colour gradient is not
+    zero-order consistent) and stops with the blow-up message. Asserted: what was
+    measured (90°: within 1.5° of 93.6°, height within 2 %, at rest; 50°: the stop)."""
+    import json
+    import subprocess
+    import sys
+    res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', '90', '--no-gas'],
+                     tmp_path / 'g90')
+    p, m = res['parameters'], res['metrics']
+    assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 0.0
+    assert res['particles'] == {'liquid': 158, 'substrate': 300}
+    assert abs(m['theta_fit'] - 93.6) < 1.5, m['theta_fit']
+    assert res['errors']['height'] < 0.02, res['errors']
+    assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'sessile_drop', '--nx', '10',
+           '--theta', '50', '--no-gas', '-d', str(tmp_path / 'g50'), '-q']
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
+    with open(tmp_path / 'g50' / 'history.json') as f:
+        hist = json.load(f)
+    assert 'blew up' in hist['blew_up'] and 3.0 < hist['history'][-1]['t'] < 12.0

@@ -5,7 +5,7 @@ from pysph.base.kernels import QuinticSpline, WendlandQuintic
 from pysph.sph.equation import Group
 
 from mpsph.equations.density import (ContinuityNumberDensity, DensityDiffusionMolteni,
-                                     NumberDensitySummation, ShepardNumberDensity)
+                                     NumberDensitySummation)
 from mpsph.equations.eos import TaitEOSPhase
 from mpsph.equations.momentum import (PressureForceNumberDensity,
                                       ViscousForceHarmonicMean)
@@ -34,22 +34,6 @@ def test_number_density_on_a_lattice_and_eos():
     ratio = pa.rho / 1000.0
     expect = 10.0 ** 2 * 1000.0 / 7.0 * (ratio ** 7 - 1.0) + 5.0
     assert np.allclose(pa.p, expect, rtol=1e-12)
-
-
-def test_shepard_number_density_restores_the_free_surface():
-    n, dx = 30, 1.0 / 30
-    x, y = lattice(n, dx)
-    keep = y < 0.5                                          # free surface at y = 0.5
-    pa = fluid_array('f', x[keep], y[keep], dx)
-    pa.add_property('shep')
-    plain = fluid_array('g', x[keep], y[keep], dx)
-    for _ in range(3):                                      # ρ_b^n from the previous pass
-        evaluate([pa, plain], [Group(equations=[
-            ShepardNumberDensity(dest='f', sources=['f']),
-            NumberDensitySummation(dest='g', sources=['g'])], real=False)], WQ)
-    top = (pa.y > 0.5 - dx) & (pa.x > 0.25) & (pa.x < 0.75)
-    assert np.all(plain.theta[top] * dx * dx < 0.8)         # truncated kernel
-    assert np.all(np.abs(pa.theta[top] * dx * dx - 1.0) < 0.02)
 
 
 @pytest.mark.parametrize('jitter', [0.0, 0.05])

@@ -5,7 +5,8 @@ from pysph.base.kernels import WendlandQuintic
 from pysph.sph.equation import Group
 
 from mpsph.equations.density import NumberDensitySummation
-from mpsph.equations.interface import (ColorGradientNumberDensity, CurvatureRenormalized,
+from mpsph.equations.interface import (ColorGradientFreeSurface, ColorGradientNumberDensity,
+                                       CurvatureRenormalized,
                                        CurvatureSmoothing, NormalSmoothing,
                                        UnitNormalThreshold)
 from tests.helpers import evaluate, fluid_array, lattice, rings, shells
@@ -209,3 +210,74 @@ def test_normal_smoothing_keeps_a_flat_interface_s_normal():
     assert band.sum() >= 96      # 4 reliable rows × 24 columns
     assert np.allclose(pa.nhy[band], 1.0, atol=1e-12)
     assert np.allclose(pa.nhx[band], 0.0, atol=1e-12)
+
+
+# -- a free surface (no second phase) ----------------------------------------------
+
+def free_surface_groups(name, dx, smoothing=False):
+    g = [Group(equations=[ColorGradientFreeSurface(dest=name, sources=[name], volume=dx * dx),
+                          UnitNormalThreshold(dest=name, sources=None, epsilon=EPS)],
+               real=False),
+         Group(equations=[CurvatureRenormalized(dest=name, sources=[name], dim=2)],
+               real=False)]
+    if smoothing:
+        g.append(Group(equations=[CurvatureSmoothing(dest=name, sources=[name])],
+                       real=False))
+    return g
+
+
+def free_array(name, x, y, dx):
+    pa = fluid_array(name, x, y, dx, color=1.0)
+    pa.add_property('cs')
+    return pa
+
+
+def test_free_surface_delta_integrates_to_one_half():
+    """The liquid alone below y = 0.5: n = ∇c̃ points into it, δ = |n| integrates across
+    the liquid's side to ½ (the CSF force is doubled for it), the bulk has no normal and
+    c̃ = 1 there (to the lattice's kernel sum, 1.005)."""
+    n = 40
+    dx = 1.0 / n
+    x, y = lattice(n, dx)
+    keep = y < 0.5
+    pa = free_array('f', x[keep], y[keep], dx)
+    evaluate([pa], free_surface_groups('f', dx), KERNEL)
+    cols = (pa.x > 0.2) & (pa.x < 0.8)
+    band = cols & (pa.y > 0.25)
+    S = np.sum((pa.nmag * pa.m / pa.rho)[band]) / 0.6
+    # measured 0.4999
+    assert abs(S - 0.5) < 0.005, S
+    f = band & (pa.nflag > 0)
+    assert f.sum() >= 2 * 24 and np.allclose(pa.nhy[f], -1.0) and np.allclose(pa.nhx[f], 0.0)
+    bulk = cols & (pa.y > 0.25) & (pa.y < 0.5 - 2 * HDX * dx)
+    assert np.all(pa.nflag[bulk] == 0) and np.allclose(pa.cs[bulk], 1.0, atol=0.01)
+    # a flat surface has no curvature
+    assert np.allclose(pa.kappa[f], 0.0, atol=1e-10)
+
+
+@pytest.mark.parametrize('R_over_dx', [10, 20])
+def test_free_surface_curvature_of_a_disc(R_over_dx):
+    """A disc of liquid alone (rings): κ = −∇·n̂ over the liquid's half of the band is the
+    curvature 1/r of the circle through each particle, inside the surface: the |n|-weighted
+    mean κR is 1 + (the band's mean depth)/R (measured 1.115 / 1.053 at R/Δx = 10 / 20, a
+    depth of 1.15 / 1.06 Δx), against 1 + 2e-2 / 5e-3 for the two-phase band, centred on
+    the surface. Uniform along the surface (r.m.s. 0.016 of κR), so a cap stays a cap; δ
+    integrates to half the circumference."""
+    R = 0.25
+    dx = R / R_over_dx
+    x, y = rings(R, dx)
+    pa = free_array('d', x, y, dx)
+    evaluate([pa], free_surface_groups('d', dx, smoothing=True), KERNEL)
+    # the surface's band (the rings' few particles about the centre are no lattice:
+    # the sum Σ ∇W V, not zero-order consistent, flags some of them)
+    f = (pa.nflag > 0) & (np.hypot(pa.x, pa.y) > R - 3 * HDX * dx)
+    kbar = np.sum(pa.kappa[f] * pa.nmag[f]) / np.sum(pa.nmag[f])
+    depth = 1.1 * dx
+    assert abs(kbar * R - (1 + depth / R)) < 0.01, kbar * R
+    surf = f & (np.hypot(pa.x, pa.y) > R - 1.5 * dx)
+    assert np.std(pa.kappa[surf] * R) < 0.03 and np.std(pa.ksm[surf] * R) < 0.02
+    S = np.sum(pa.nmag * pa.m / pa.rho)
+    assert abs(S / (np.pi * R) - 1.0) < 0.03, S / (np.pi * R)
+    # every reliable normal points into the disc
+    c = -(pa.nhx[f] * pa.x[f] + pa.nhy[f] * pa.y[f]) / np.hypot(pa.x[f], pa.y[f])
+    assert np.all(c > 0.999)

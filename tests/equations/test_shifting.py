@@ -114,7 +114,7 @@ def test_shift_coefficient_out_of_range_is_refused(value):
 def test_shift_needs_summation_density_and_an_interface():
     with pytest.raises(ParameterError, match="'shift' needs the summation density"):
         two_phase_scheme(shift=2.0, density='continuity')
-    s = ThetaWCSPHScheme([Phase('liquid', 1.0, 0.1, 10.0)], dim=2)
+    s = ThetaWCSPHScheme([Phase('liquid', 1.0, 0.1, 10.0)], dim=2, free_surface=False)
     s.configure(dx=DX, shift=2.0)
     with pytest.raises(ParameterError, match='shift needs surface tension'):
         s.get_equations()

@@ -346,3 +346,54 @@ def test_walls_of_two_angles_turn_their_own_particles():
         expected = np.degrees(np.arctan2(a * s + 1 - a, a * c))
         ang = np.degrees(np.arccos(-(n2[rows & (flag > 0)] @ wall_n)))
         assert ang.size == 2 and np.allclose(ang, expected, atol=1.5), (ang, expected)
+
+
+# -- beside a free surface (no gas particles) ----------------------------------------
+
+def test_free_surface_distance_of_a_flat_surface():
+    """The liquid below y = 0.5 alone: the first row's φ = (c̃ − ½)/|n| is its distance
+    to the smoothed colour's ½ level, the continuum edge half a spacing above it
+    (measured 0.59 Δx); the deeper rows (c̃ > 0.9) get none."""
+    from mpsph.equations.interface import ColorGradientFreeSurface
+    from mpsph.equations.wetting import FreeSurfaceDistance
+    from tests.helpers import lattice
+    n = 40
+    dx = 1.0 / n
+    x, y = lattice(n, dx)
+    keep = y < 0.5
+    pa = fluid_array('f', x[keep], y[keep], dx, color=1.0)
+    for p in ('cs', 'phi', 'phiw'):
+        pa.add_property(p)
+    evaluate([pa], [Group(equations=[
+        ColorGradientFreeSurface(dest='f', sources=['f'], volume=dx * dx),
+        UnitNormalThreshold(dest='f', sources=None, epsilon=0.02)], real=False),
+        Group(equations=[FreeSurfaceDistance(dest='f', sources=None)], real=False)],
+        WendlandQuintic(dim=2))
+    cols = (pa.x > 0.2) & (pa.x < 0.8)
+    top = cols & (pa.y > 0.5 - dx)
+    assert np.all(pa.phiw[top] == 1.0)
+    assert np.allclose(pa.phi[top], 0.5 * dx, atol=0.12 * dx), pa.phi[top] / dx
+    deeper = cols & (pa.y < 0.5 - dx) & (pa.y > 0.25)
+    assert np.all(pa.phiw[deeper] == 0.0) and np.all(pa.phi[deeper] == 0.0)
+
+
+def test_free_surface_wall_pressure_is_the_liquid_s_where_its_colour_is():
+    """Adami's wall pressure (the liquid's Shepard average) times the wall's colour: a
+    dummy particle under the empty space beside the liquid pushes with none of it."""
+    from mpsph.equations.walls import WallExtrapolationAdami
+    from mpsph.equations.wetting import WallPressureFreeSurface
+    x, y, fluid, dx = wall_lattice()
+    liquid = fluid & (x < 0.0)
+    fl = fluid_array('fluid', x[liquid], y[liquid], dx, color=1.0)
+    fl.p[:] = 2.5
+    w = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    for p in ('p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg', 'color'):
+        w.add_property(p)
+    w.color[:] = np.clip(0.5 - w.x / (2 * dx), 0.0, 1.0)      # a ramp 2 Δx wide at x = 0
+    evaluate([fl, w], [Group(equations=[
+        WallExtrapolationAdami(dest='wall', sources=['fluid']),
+        WallPressureFreeSurface(dest='wall', sources=None)], real=False)],
+        WendlandQuintic(dim=2))
+    reached = w.wij > 0
+    assert np.allclose(w.p[reached], 2.5 * w.color[reached], rtol=1e-12)
+    assert np.all(w.p[w.x > dx] == 0.0) and np.allclose(w.p[reached & (w.x < -dx)], 2.5)

@@ -31,9 +31,11 @@ def test_only_what_the_scene_needs(scheme_cls=ThetaWCSPHScheme):
     assert bare['forces'] == ['PressureForceNumberDensity']     # no σ, μ, g
     assert 'ColorGradientNumberDensity' not in bare['density_normal']
     single = scheme_cls([Phase('water', 1000.0, 1e-3, 20.0)], walls=['w'], dx=0.01,
-                        gravity=(0, -9.81, 0))
+                        gravity=(0, -9.81, 0), density='continuity')
     eqs = names(single.get_equations())
-    assert 'ShepardNumberDensity' in eqs['density_normal']       # free surface, no air
+    # free surface, no air: the continuity density, the walls keep their lattice Θ
+    assert eqs['density_normal'] == ['TaitEOSPhase']
+    assert 'ContinuityNumberDensity' in eqs['forces']
     cont = names(scheme_cls(two(), dx=0.01, density='continuity').get_equations())
     assert {'ContinuityNumberDensity', 'DensityDiffusionMolteni'} <= set(cont['forces'])
     assert 'NumberDensitySummation' not in cont['density_normal']
@@ -76,9 +78,10 @@ def test_continuity_variant_runs_the_static_drop(tmp_path):
 
 def test_reconfigure_updates_derived_values():
     s = ThetaWCSPHScheme(two(), dx=0.01)
-    assert s.fluids == ['a', 'b'] and not s.shepard
-    s.configure(phases=[Phase('water', 1000.0, 1e-3, 20.0)], walls=['tank'])
-    assert s.fluids == ['water'] and s.solids == ['tank'] and s.shepard
+    assert s.fluids == ['a', 'b'] and not s.has_free_surface
+    s.configure(phases=[Phase('water', 1000.0, 1e-3, 20.0)], walls=['tank'],
+                density='continuity')
+    assert s.fluids == ['water'] and s.solids == ['tank'] and s.has_free_surface
     assert s.dt_limits()['cfl'] == pytest.approx(0.25 * 0.015 / 20.0)
 
 
