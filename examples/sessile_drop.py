@@ -79,16 +79,16 @@ The gas: the equilibrium shape does not depend on it without gravity (and only t
 Δρ with it); it sets how fast the drop gets there and damps it. ``--no-gas`` runs the
 liquid alone: the free surface's CSF (:class:`mpsph.equations.interface.ColorGradientFreeSurface`,
 the empty space counting as colour 0, the force doubled since the particles carry half
-the band), the continuity density (a summed one is cut by the empty space; so no shift),
-the wall's colour from the distance to the free surface continued at θ_D
-(:class:`mpsph.equations.wetting.FreeSurfaceDistance`) and its pressure only where that
-colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`), no lid. It costs
-1/30 of the run with the gas, but the gas matters for stability: at R0/Δx = 10 the 90°
-half-disc holds to t = 20 at 93.6° (height +1.3 %), while the drops spreading to 30° and
-50° break up at t ≈ 7 (the free surface's colour gradient is not zero-order consistent:
-where the particles disorder, bulk particles get normals and curvatures), the 90° drop
-at R0/Δx = 20 at t = 11.6, and the 150° drop, retracting, jumps off the wall by t = 0.9
-(docs/benchmarks, "Wetting"). The contour of the gas-free drop is the c = 0.5 level of
+the band; a normal only where the kernel support is cut,
+:class:`~mpsph.equations.interface.UnitNormalFreeSurface`), the continuity density (a
+summed one is cut by the empty space), the wall's colour from the distance to the free
+surface continued at θ_D (:class:`mpsph.equations.wetting.FreeSurfaceDistance`) and its
+pressure only where that colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`),
+no lid. It costs 1/20 of the run with the gas, but the gas matters: at R0/Δx = 10 the
+drops stop 3° steep (90°: 93.4°, height +1.3 %; 50°: 53.0°, +1.7 %), the 30° drop thins
+to a film and breaks up at t = 10.6, the 150° drop, retracting, jumps off the wall by
+t = 1.4, and at R0/Δx = 20 the 50° and 90° drops break up (t = 7.2, 17.8; docs/benchmarks,
+"Wetting"). The contour of the gas-free drop is the c = 0.5 level of
 the liquid's unnormalised colour with the substrate's. Defaults: R0 = 1, σ = 1,
 ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:
 at Oh = 0.2 and R0/Δx = 20 the drop still rocks at t = 8), ρ_L/ρ_G = 10 and
@@ -134,12 +134,11 @@ class SessileDrop(MpsphCase):
     def case_scheme_defaults(self):
         d = dict(self.scheme_defaults)
         if not self.options.gas:
-            # a free surface: the liquid alone (its values: configure_scheme), the
-            # continuity density (a summed one is cut by the empty space) and so no
-            # shift (it needs the summed density)
+            # a free surface: the liquid alone (its values: configure_scheme) and the
+            # continuity density (a summed one is cut by the empty space)
             from mpsph.schemes import Phase
             d.update(phases=[Phase('liquid', 1, 1, 1)], walls=['substrate'],
-                     sigma={('liquid', None): 1.0}, density='continuity', shift=0.0)
+                     sigma={('liquid', None): 1.0}, density='continuity')
         return d
 
     def add_case_options(self, group):

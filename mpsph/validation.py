@@ -115,7 +115,11 @@ PLAN = {
                      # the lecture's Θ pressure form: the gap between the phases
                      [('theta 150, Θ pressure', ['--theta', '150', '--t-end', '40',
                                                  '--pressure-form', 'theta'])] +
-                     [(f'theta 50, Eo {eo}', ['--eo', str(eo)]) for eo in (1, 10, 50)],
+                     [(f'theta 50, Eo {eo}', ['--eo', str(eo)]) for eo in (1, 10, 50)] +
+                     # the liquid alone: the free surface's CSF
+                     [(f'theta {t}, no gas', ['--theta', str(t), '--no-gas'] +
+                       (['--t-end', '40'] if t in (30, 150) else []))
+                      for t in (30, 50, 90, 150)],
                      [10, 20, 40], ['theta_fit_error_deg', 'theta_local_error_deg', 'height',
                                     'base', 'profile']),
     'droplet_in_airflow': ([(f'theta {t}, Ca 1, 1000:1', ['--theta', str(t)])
@@ -157,7 +161,9 @@ SKIP = {('static_drop', 'ratio 1000', 40),
                                           'theta 30, from 20°', 'theta 50, from 30°',
                                           'theta 150, from 170°', 'theta 150, Θ pressure',
                                           'theta 50, Eo 1', 'theta 50, Eo 10',
-                                          'theta 50, Eo 50')} | {
+                                          'theta 50, Eo 50', 'theta 30, no gas',
+                                          'theta 50, no gas', 'theta 90, no gas',
+                                          'theta 150, no gas')} | {
         ('sessile_drop', v, 20) for v in ('theta 50, Eo 1', 'theta 50, Eo 10',
                                           'theta 50, Eo 50')} | {
         ('droplet_in_airflow', f'theta {t}, Ca 1, 1000:1', 16) for t in (30, 150)}

@@ -138,6 +138,48 @@ class PECStepVelocityShift(IntegratorStep):
         d_z[d_idx] = d_z0[d_idx] + dtb2 * (d_w0[d_idx] + d_w[d_idx]) + dt * d_ws[d_idx]
 
 
+class PECStepVelocityDensityShift(IntegratorStep):
+    r"""**:class:`PECStepVelocityDensity` with a particle shift in the corrector**
+
+    The shift of :class:`PECStepVelocityShift` for the continuity density (a free
+    surface): the shifted particle carries its ρ (no δr·∇ρ correction, of the order of
+    the weakly compressible density variation times δr/h).
+    """
+
+    def initialize(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0,
+                   d_w0, d_u, d_v, d_w, d_rho, d_rhon):
+        d_x0[d_idx] = d_x[d_idx]
+        d_y0[d_idx] = d_y[d_idx]
+        d_z0[d_idx] = d_z[d_idx]
+        d_u0[d_idx] = d_u[d_idx]
+        d_v0[d_idx] = d_v[d_idx]
+        d_w0[d_idx] = d_w[d_idx]
+        d_rhon[d_idx] = d_rho[d_idx]
+
+    def stage1(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0, d_w0,
+               d_u, d_v, d_w, d_au, d_av, d_aw, d_rho, d_rhon, d_arho, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] = d_u0[d_idx] + dtb2 * d_au[d_idx]
+        d_v[d_idx] = d_v0[d_idx] + dtb2 * d_av[d_idx]
+        d_w[d_idx] = d_w0[d_idx] + dtb2 * d_aw[d_idx]
+        d_x[d_idx] = d_x0[d_idx] + dtb2 * d_u[d_idx]
+        d_y[d_idx] = d_y0[d_idx] + dtb2 * d_v[d_idx]
+        d_z[d_idx] = d_z0[d_idx] + dtb2 * d_w[d_idx]
+        d_rho[d_idx] = d_rhon[d_idx] + dtb2 * d_arho[d_idx]
+
+    def stage2(self, d_idx, d_x0, d_y0, d_z0, d_x, d_y, d_z, d_u0, d_v0, d_w0,
+               d_u, d_v, d_w, d_au, d_av, d_aw, d_rho, d_rhon, d_arho, d_us, d_vs,
+               d_ws, dt):
+        dtb2 = 0.5 * dt
+        d_u[d_idx] = d_u0[d_idx] + dt * d_au[d_idx]
+        d_v[d_idx] = d_v0[d_idx] + dt * d_av[d_idx]
+        d_w[d_idx] = d_w0[d_idx] + dt * d_aw[d_idx]
+        d_x[d_idx] = d_x0[d_idx] + dtb2 * (d_u0[d_idx] + d_u[d_idx]) + dt * d_us[d_idx]
+        d_y[d_idx] = d_y0[d_idx] + dtb2 * (d_v0[d_idx] + d_v[d_idx]) + dt * d_vs[d_idx]
+        d_z[d_idx] = d_z0[d_idx] + dtb2 * (d_w0[d_idx] + d_w[d_idx]) + dt * d_ws[d_idx]
+        d_rho[d_idx] = d_rhon[d_idx] + dt * d_arho[d_idx]
+
+
 class PECStepVelocityTemperature(IntegratorStep):
     r"""**:class:`PECStepVelocity` with the temperature** (the WCSPH heated cavity)
 

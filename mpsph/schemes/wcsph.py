@@ -44,7 +44,7 @@ from mpsph.equations.eos import BulkViscousPressure, TaitEOSPhase
 from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
     ColorGradientFreeSurface, ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
-    NormalSmoothing, SurfaceForceCSF, UnitNormalThreshold)
+    NormalSmoothing, SurfaceForceCSF, UnitNormalFreeSurface, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
@@ -256,8 +256,9 @@ class ThetaWCSPHScheme(Scheme):
     shift : float
         Coefficient A >= 0 of the Fickian particle shift δr = −A h|u|δt ∇C of the
         surface-tension phases, along the interface in its band
-        (:mod:`mpsph.equations.shifting`; default 0, off; summation density
-        only). Not part of the lecture's scheme: it heals the particle
+        (:mod:`mpsph.equations.shifting`; default 0, off; summation density,
+        or the continuity density of a free surface, whose shifted particle
+        carries its ρ). Not part of the lecture's scheme: it heals the particle
         arrangement a large deformation leaves (a drop spreading to 30°) and
         stops with the flow. ∇C shares the force pass: no pass of its own.
     """
@@ -332,9 +333,6 @@ class ThetaWCSPHScheme(Scheme):
         check_non_negative('p_b', self.p_b)
         check_non_negative('bulk_viscosity', self.bulk_viscosity)
         check_range('shift', self.shift, lo=0.0, hi=10.0)
-        if self.shift > 0 and (self.density == 'continuity' or self.thermal is not None):
-            raise ParameterError("mpsph: 'shift' needs the summation density and no "
-                                 "thermal model")
         check_positive('tf', self.tf)
         if self.thermal is not None:
             from mpsph.schemes.isph import ThermalModel
@@ -389,6 +387,10 @@ class ThetaWCSPHScheme(Scheme):
                 f"density='continuity': a summed density is cut by the empty space "
                 f"beyond it (got density={self.density!r}; free_surface=False for a "
                 f"closed box)")
+        if self.shift > 0 and ((self.density == 'continuity' and not self.has_free_surface)
+                               or self.thermal is not None):
+            raise ParameterError("mpsph: 'shift' needs the summation density (or a free "
+                                 "surface's continuity density) and no thermal model")
         if self.free_surface_tension() and not self.has_free_surface:
             raise ParameterError(
                 "mpsph: surface tension on a free surface, sigma (phase, None), needs "
@@ -704,11 +706,14 @@ class ThetaWCSPHScheme(Scheme):
         from pysph.solver.solver import Solver
         from pysph.sph.integrator import PECIntegrator
         from mpsph.schemes.steps import (PECStepVelocity, PECStepVelocityDensity,
-                                         PECStepVelocityShift, PECStepVelocityTemperature)
-        step = PECStepVelocityDensity if self.density == 'continuity' else PECStepVelocity
+                                         PECStepVelocityDensityShift, PECStepVelocityShift,
+                                         PECStepVelocityTemperature)
+        continuity = self.density == 'continuity'
+        step = PECStepVelocityDensity if continuity else PECStepVelocity
         if self.thermal is not None:
             step = PECStepVelocityTemperature
-        steppers = {name: PECStepVelocityShift() if self.shifted(name) else step()
+        shift = PECStepVelocityDensityShift if continuity else PECStepVelocityShift
+        steppers = {name: shift() if self.shifted(name) else step()
                     for name in self.fluids}
         if extra_steppers:
             steppers.update(extra_steppers)
@@ -778,8 +783,13 @@ class ThetaWCSPHScheme(Scheme):
                 else:
                     g1.append(ColorGradientNumberDensity(
                         dest=name, sources=st_phases + color_walls, dim=self.dim))
-                g1.append(UnitNormalThreshold(dest=name, sources=None,
-                                              epsilon=self.normal_epsilon))
+                if free:
+                    g1.append(UnitNormalFreeSurface(dest=name, sources=None,
+                                                    epsilon=self.normal_epsilon,
+                                                    dim=self.dim))
+                else:
+                    g1.append(UnitNormalThreshold(dest=name, sources=None,
+                                                  epsilon=self.normal_epsilon))
         if not self.has_free_surface:
             # beside a free surface the walls keep their lattice Θ: a sum would be cut
             # by the empty space too (a dummy particle under a contact line then

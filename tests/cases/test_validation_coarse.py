@@ -154,30 +154,30 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     assert res['errors']['height'] < 0.02, res['errors']
 
 
-def test_sessile_drop_without_gas_holds_the_half_disc_and_breaks_up_when_it_spreads(tmp_path):
-    """The gas-free drop (``--no-gas``: the free surface's CSF, the continuity density,
-    no shift), R0/Δx = 10. Measured: at θ_D = 90° the half-disc stays on the wall to
-    t = 20 at 93.6° (spread 1.2°; height +1.3 %, base −4.6 %: the one-sided band's
-    curvature lies Δx inside the surface), in 5 340 steps of 158 particles (6 s, against
-    195 s with the gas); spreading to 50° it breaks up at t = 7.0 (normals flagged in
-    the bulk where the particles disorder: the free surface's colour gradient is not
-    zero-order consistent) and stops with the blow-up message. Asserted: what was
-    measured (90°: within 1.5° of 93.6°, height within 2 %, at rest; 50°: the stop)."""
+def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tmp_path):
+    """The gas-free drop (``--no-gas``: the free surface's CSF with its surface detection,
+    the continuity density, the shift), R0/Δx = 10, to t = 20. Measured: 90° 93.4°
+    (spread 1.7°; height +1.3 %, base −3.2 %), 50° 53.0° (+1.7 %), each in 5 340 steps
+    of 158 particles (10 s, against 195 s for 1 250 with the gas): about 3° steeper than
+    θ_D, within 2 % of the cap's height. Spreading to 30° the drop thins to a film a few
+    particles thick and breaks up at t = 10.6, stopping with the blow-up message.
+    Asserted: what was measured (within 1.5° and 2 %, at rest; the stop at 30°)."""
     import json
     import subprocess
     import sys
-    res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', '90', '--no-gas'],
-                     tmp_path / 'g90')
-    p, m = res['parameters'], res['metrics']
-    assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 0.0
-    assert res['particles'] == {'liquid': 158, 'substrate': 300}
-    assert abs(m['theta_fit'] - 93.6) < 1.5, m['theta_fit']
-    assert res['errors']['height'] < 0.02, res['errors']
-    assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
+    for theta, expect in ((90, 93.4), (50, 53.0)):
+        res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', str(theta), '--no-gas'],
+                         tmp_path / f'g{theta}')
+        p, m = res['parameters'], res['metrics']
+        assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 2.0
+        assert res['particles'] == {'liquid': 158, 'substrate': 300 if theta == 90 else 372}
+        assert abs(m['theta_fit'] - expect) < 1.5, (theta, m['theta_fit'])
+        assert res['errors']['height'] < 0.02, res['errors']
+        assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'sessile_drop', '--nx', '10',
-           '--theta', '50', '--no-gas', '-d', str(tmp_path / 'g50'), '-q']
+           '--theta', '30', '--no-gas', '-d', str(tmp_path / 'g30'), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
-    with open(tmp_path / 'g50' / 'history.json') as f:
+    with open(tmp_path / 'g30' / 'history.json') as f:
         hist = json.load(f)
-    assert 'blew up' in hist['blew_up'] and 3.0 < hist['history'][-1]['t'] < 12.0
+    assert 'blew up' in hist['blew_up'] and 5.0 < hist['history'][-1]['t'] < 20.0

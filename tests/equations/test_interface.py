@@ -8,7 +8,7 @@ from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.interface import (ColorGradientFreeSurface, ColorGradientNumberDensity,
                                        CurvatureRenormalized,
                                        CurvatureSmoothing, NormalSmoothing,
-                                       UnitNormalThreshold)
+                                       UnitNormalFreeSurface, UnitNormalThreshold)
 from tests.helpers import evaluate, fluid_array, lattice, rings, shells
 
 KERNEL = WendlandQuintic(dim=2)
@@ -214,10 +214,11 @@ def test_normal_smoothing_keeps_a_flat_interface_s_normal():
 
 # -- a free surface (no second phase) ----------------------------------------------
 
-def free_surface_groups(name, dx, smoothing=False):
+def free_surface_groups(name, dx, smoothing=False, detection=True):
+    unit = (UnitNormalFreeSurface(dest=name, sources=None, epsilon=EPS) if detection else
+            UnitNormalThreshold(dest=name, sources=None, epsilon=EPS))
     g = [Group(equations=[ColorGradientFreeSurface(dest=name, sources=[name], volume=dx * dx),
-                          UnitNormalThreshold(dest=name, sources=None, epsilon=EPS)],
-               real=False),
+                          unit], real=False),
          Group(equations=[CurvatureRenormalized(dest=name, sources=[name], dim=2)],
                real=False)]
     if smoothing:
@@ -281,3 +282,33 @@ def test_free_surface_curvature_of_a_disc(R_over_dx):
     # every reliable normal points into the disc
     c = -(pa.nhx[f] * pa.x[f] + pa.nhy[f] * pa.y[f]) / np.hypot(pa.x[f], pa.y[f])
     assert np.all(c > 0.999)
+
+
+@pytest.mark.parametrize('seed', [1, 2])
+def test_free_surface_detection_leaves_a_disordered_bulk_alone(seed):
+    """The liquid below y = 0.5, jittered by 0.1 Δx: the bulk's Σ c ∇W V is as large as
+    the surface's second row (|n|h up to 0.14, the threshold 0.02 flags bulk particles);
+    with the support also required to be cut (∇·r < 0.94 d) only the surface's rows are
+    flagged, and on the unjittered lattice both of them (their δ: ½)."""
+    n = 40
+    dx = 1.0 / n
+    x, y = lattice(n, dx, 0.1, np.random.default_rng(seed))
+    keep = y < 0.5
+    cols = lambda pa: (pa.x > 0.1) & (pa.x < 0.9)
+    for detection in (False, True):
+        pa = free_array('f', x[keep], y[keep], dx)
+        evaluate([pa], free_surface_groups('f', dx, detection=detection), KERNEL)
+        bulk = cols(pa) & (pa.y > 0.1) & (pa.y < 0.5 - 2.5 * dx)
+        if detection:
+            assert np.all(pa.nflag[bulk] == 0)
+            assert np.all(pa.nflag[cols(pa) & (pa.y > 0.5 - dx)] == 1)
+        else:
+            assert np.sum(pa.nflag[bulk]) > 10
+    xl, yl = lattice(n, dx)
+    keep = yl < 0.5
+    pa = free_array('f', xl[keep], yl[keep], dx)
+    evaluate([pa], free_surface_groups('f', dx), KERNEL)
+    c = cols(pa) & (pa.y > 0.25)        # the lattice's bottom is a free surface too
+    assert np.sum(pa.nflag[c]) == 2 * np.sum(c & (pa.y > 0.5 - dx))
+    S = np.sum((pa.nmag * pa.nflag * pa.m / pa.rho)[c]) / 0.8
+    assert abs(S - 0.5) < 0.005, S
