@@ -3,7 +3,8 @@
 A 2D liquid drop, started as a half-disc of radius R0 on a wall at y = 0, relaxes to the
 prescribed contact angle θ_D (Olejnik & Pozorski 2020 contact-angle normal,
 :class:`mpsph.equations.wetting.ContactAngleNormal`) in a resolved gas (or without it,
-``--no-gas``), in a box periodic in x with a lid at the top. Without gravity (``--eo 0``, default) the equilibrium is the
+``--no-gas``), in a box periodic in x with a lid at the top. Without gravity (``--eo 0``,
+default) the equilibrium is the
 circular cap of the drop's area A (reference [D] in ``shared/reference``): R = √(A/(θ −
 sinθ cosθ)), base w = 2R sinθ, height h = R(1 − cosθ). With gravity (``--eo``, Eötvös
 number Eo = Δρ g d²/σ, d = 2 R0 the diameter of the half-disc of the drop's area) the
@@ -189,8 +190,8 @@ class SessileDrop(MpsphCase):
                            help='End time (default 20 √(ρ_L R0³/σ)).')
         group.add_argument('--gas', action=argparse.BooleanOptionalAction, default=True,
                            help='Resolve the gas (default); --no-gas: the liquid alone, '
-                                'with the free surface\'s CSF (no lid, the wall colour '
-                                'extended along n).')
+                                'with the free surface\'s CSF and the continuity density '
+                                '(no lid).')
 
     def consume_case_options(self):
         o = self.options

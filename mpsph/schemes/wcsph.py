@@ -43,17 +43,18 @@ from mpsph.equations.density import (
 from mpsph.equations.eos import BulkViscousPressure, TaitEOSPhase
 from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
-    ColorGradientFreeSurface, ColorGradientNumberDensity, CurvatureRenormalized, CurvatureSmoothing, InterfaceLength,
-    NormalSmoothing, SurfaceForceCSF, UnitNormalFreeSurface, UnitNormalThreshold)
+    ColorGradientFreeSurface, ColorGradientNumberDensity, CurvatureRenormalized,
+    CurvatureSmoothing, InterfaceLength, NormalSmoothing, SurfaceForceCSF,
+    UnitNormalFreeSurface, UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
 from mpsph.equations.shifting import InterfaceShiftVelocity
 from mpsph.equations.walls import WallExtrapolationAdami
-from mpsph.equations.wetting import (ContactAngleNormal, InterfaceDistance,
-                                     FreeSurfaceDistance, WallColorExtrapolation,
-                                     WallPressureFreeSurface, WallColorSignedDistance,
-                                     WallPressureColorWeighted)
+from mpsph.equations.wetting import (ContactAngleNormal, FreeSurfaceDistance,
+                                     InterfaceDistance, WallColorExtrapolation,
+                                     WallColorSignedDistance, WallPressureColorWeighted,
+                                     WallPressureFreeSurface)
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
