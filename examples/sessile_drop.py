@@ -80,8 +80,7 @@ The gas: the equilibrium shape does not depend on it without gravity (and only t
 Δρ with it); it sets how fast the drop gets there and damps it. ``--no-gas`` runs the
 liquid alone: the free surface's CSF (:class:`mpsph.equations.interface.ColorGradientFreeSurface`,
 the empty space counting as colour 0, the force doubled since the particles carry half
-the band; a normal only where the kernel support is cut,
-:class:`~mpsph.equations.interface.UnitNormalFreeSurface`), the continuity density (a
+the band; a normal only where the kernel support is cut), the continuity density (a
 summed one is cut by the empty space), the wall's colour from the distance to the free
 surface continued at θ_D (:class:`mpsph.equations.wetting.FreeSurfaceDistance`) and its
 pressure only where that colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`),

@@ -106,7 +106,8 @@ class ColorGradientFreeSurface(Equation):
         \tilde c_a = \sum_b c_b\,W_{ab}\,V,
 
     so :math:`\mathbf{n} = \nabla\tilde c`, the gradient of the smoothed colour
-    :math:`\tilde c` (kept in ``cs`` for the wall colour's extension). It is the
+    :math:`\tilde c` (kept in ``cs`` for
+    :class:`mpsph.equations.wetting.FreeSurfaceDistance`). It is the
     two-phase difference form of :class:`ColorGradientNumberDensity` with the gas
     particles taken away: their share :math:`-\sum_{gas}\nabla_a W_{ab} V_b`
     equals :math:`\sum_{liquid}\nabla_a W_{ab}V_b` where the support is full.
@@ -116,10 +117,28 @@ class ColorGradientFreeSurface(Equation):
     :class:`SurfaceForceCSF` 2σ). That matches the pressure term,
     whose truncated sum pushes a surface particle out with twice its pressure
     times the same :math:`\nabla\tilde c`: the Laplace balance holds particle by
-    particle. Not zero-order consistent: where the particles disorder, the bulk's
-    :math:`\mathbf{n}` is as large as the surface's second row, so the unit normal
-    takes a surface detection as well (:class:`UnitNormalFreeSurface`, which uses the
-    divergence of position ``cden`` = ∇·r summed here).
+    particle.
+
+    Not zero-order consistent: where the particles disorder, the bulk's
+    :math:`\mathbf{n}` is as large as the surface's second row (|n|h up to 0.14 at a
+    jitter of 0.1 Δx, the second row 0.12), above any threshold of
+    :class:`UnitNormalThreshold`. So a particle is on the surface only where its
+    support is also cut, measured by the divergence of position (Lee et al. 2008's
+    free-surface indicator), summed in the same pass into ``cden``,
+
+    .. math::
+
+        \nabla\cdot\mathbf{r}_a = -\sum_b c_b\,(\mathbf{r}_a - \mathbf{r}_b)\cdot
+        \nabla_a W_{ab}\,V ,
+
+    and :class:`UnitNormalThreshold` takes ``support_cut`` = β d: N_a = 1 only where
+    ∇·r_a < β d.
+
+    Measured on a flat free surface: ∇·r/d = 0.62, 0.91, 0.997 on the first three rows;
+    in the bulk ≥ 0.95 (jitter 0.1 Δx), ≥ 0.91 (0.2 Δx): β = 0.94 keeps the surface's two
+    rows (whose δ integrates to ½) and leaves a bulk disordered by 0.1 Δx alone. On the
+    gas-free sessile drop (R0/Δx = 10) the drop spreading to 50° breaks up at t = 7.0
+    without it and holds with it (53.0°, with the shift).
 
     The volume is the lattice's, :math:`V = \Delta x^d` for every neighbour (as in
     :class:`mpsph.equations.shifting.InterfaceShiftVelocity`): Θ is summed in the same
@@ -172,69 +191,17 @@ class UnitNormalThreshold(Equation):
     ----------
     epsilon : float
         Threshold on :math:`|\mathbf{n}| h`, 0 < epsilon < 1.
+    support_cut : float or None
+        Also require ``cden`` below it (a free surface's divergence of position,
+        :class:`ColorGradientFreeSurface`: β d with β = 0.94); None: no such test.
 
     Properties: ``d_nx, d_ny, d_nz``, ``d_nmag``, ``d_nflag``, ``d_nhx,
-    d_nhy, d_nhz``, ``d_h``.
+    d_nhy, d_nhz``, ``d_h``, ``d_cden``.
     """
 
-    def __init__(self, dest, sources, epsilon=0.02):
+    def __init__(self, dest, sources, epsilon=0.02, support_cut=None):
         self.epsilon = epsilon
-        super().__init__(dest, sources)
-
-    def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_nmag, d_nflag, d_nhx,
-                  d_nhy, d_nhz, d_h):
-        mag = sqrt(d_nx[d_idx] * d_nx[d_idx] + d_ny[d_idx] * d_ny[d_idx] +
-                   d_nz[d_idx] * d_nz[d_idx])
-        d_nmag[d_idx] = mag
-        d_nflag[d_idx] = 0.0
-        d_nhx[d_idx] = 0.0
-        d_nhy[d_idx] = 0.0
-        d_nhz[d_idx] = 0.0
-        if mag * d_h[d_idx] > self.epsilon:
-            d_nflag[d_idx] = 1.0
-            d_nhx[d_idx] = d_nx[d_idx] / mag
-            d_nhy[d_idx] = d_ny[d_idx] / mag
-            d_nhz[d_idx] = d_nz[d_idx] / mag
-
-
-class UnitNormalFreeSurface(Equation):
-    r"""**Unit normal of a free surface, where the kernel support is cut**
-
-    :class:`UnitNormalThreshold` for :class:`ColorGradientFreeSurface`, whose
-    :math:`\mathbf{n} = \sum_b c_b\nabla_a W_{ab}V` is not zero-order consistent: where
-    the particles disorder the bulk gets normals as large as the surface's second row
-    (|n|h up to 0.14 at a jitter of 0.1 Δx, the second row 0.12). A particle is on the
-    surface only where its support is also cut, measured by the divergence of position
-    (Lee et al. 2008's free-surface indicator, in the same pass as n):
-
-    .. math::
-
-        \nabla\cdot\mathbf{r}_a = -\sum_b c_b\,(\mathbf{r}_a - \mathbf{r}_b)\cdot
-        \nabla_a W_{ab}\,V, \qquad
-        N_a = 1 \iff |\mathbf{n}_a|\,h_a > \epsilon \ \text{and}\
-        \nabla\cdot\mathbf{r}_a < \beta\,d .
-
-    Measured on a flat free surface: ∇·r/d = 0.62, 0.91, 0.997 on the first three rows;
-    in the bulk ≥ 0.95 (jitter 0.1 Δx), ≥ 0.91 (0.2 Δx): β = 0.94 keeps the surface's two
-    rows (whose δ integrates to ½) and leaves a bulk disordered by 0.1 Δx alone. On the
-    gas-free sessile drop (R0/Δx = 10) the drop spreading to 50° breaks up at t = 7.0
-    without it and holds with it (53.0°, with the shift).
-
-    Parameters
-    ----------
-    epsilon : float
-        Threshold on |n|h, 0 < epsilon < 1.
-    beta : float
-        Threshold on ∇·r/d, 0 < beta < 1.
-    dim : int
-        Number of space dimensions.
-
-    Properties: as :class:`UnitNormalThreshold`, and ``d_cden`` (∇·r).
-    """
-
-    def __init__(self, dest, sources, epsilon=0.02, beta=0.94, dim=2):
-        self.epsilon = epsilon
-        self.beta_d = beta * dim
+        self.cden_max = 1e300 if support_cut is None else support_cut
         super().__init__(dest, sources)
 
     def post_loop(self, d_idx, d_nx, d_ny, d_nz, d_nmag, d_nflag, d_nhx,
@@ -246,7 +213,7 @@ class UnitNormalFreeSurface(Equation):
         d_nhx[d_idx] = 0.0
         d_nhy[d_idx] = 0.0
         d_nhz[d_idx] = 0.0
-        if mag * d_h[d_idx] > self.epsilon and d_cden[d_idx] < self.beta_d:
+        if mag * d_h[d_idx] > self.epsilon and d_cden[d_idx] < self.cden_max:
             d_nflag[d_idx] = 1.0
             d_nhx[d_idx] = d_nx[d_idx] / mag
             d_nhy[d_idx] = d_ny[d_idx] / mag

@@ -45,7 +45,7 @@ from mpsph.equations.heat import WallTemperatureDirichlet
 from mpsph.equations.interface import (
     ColorGradientFreeSurface, ColorGradientNumberDensity, CurvatureRenormalized,
     CurvatureSmoothing, InterfaceLength, NormalSmoothing, SurfaceForceCSF,
-    UnitNormalFreeSurface, UnitNormalThreshold)
+    UnitNormalThreshold)
 from mpsph.equations.momentum import (
     BodyAcceleration, PressureForceDensityWeighted, PressureForceNumberDensity,
     ViscousForceHarmonicMean, ViscousForceWallNoSlip, ViscousTransposeTerm)
@@ -589,10 +589,6 @@ class ThetaWCSPHScheme(Scheme):
         rho = ph.rho0 if rho is None else rho
         values = dict(m=rho * self.dx ** self.dim, h=self.h, rho=rho,
                       mu=ph.mu, theta=1.0 / self.dx ** self.dim, color=color)
-        if self.free_surface_tension() and name == self.interface[0]:
-            # the smoothed colour's bulk value, which the wetting walls' colour reads
-            # before the first colour gradient (else the wall starts as empty space)
-            values['cs'] = 1.0
         return self._make_array(name, n, values, coords)
 
     def lattice_theta(self):
@@ -784,13 +780,10 @@ class ThetaWCSPHScheme(Scheme):
                 else:
                     g1.append(ColorGradientNumberDensity(
                         dest=name, sources=st_phases + color_walls, dim=self.dim))
-                if free:
-                    g1.append(UnitNormalFreeSurface(dest=name, sources=None,
-                                                    epsilon=self.normal_epsilon,
-                                                    dim=self.dim))
-                else:
-                    g1.append(UnitNormalThreshold(dest=name, sources=None,
-                                                  epsilon=self.normal_epsilon))
+                # a free surface's normal only where the support is cut: ∇·r < 0.94 d
+                g1.append(UnitNormalThreshold(dest=name, sources=None,
+                                              epsilon=self.normal_epsilon,
+                                              support_cut=0.94 * self.dim if free else None))
         if not self.has_free_surface:
             # beside a free surface the walls keep their lattice Θ: a sum would be cut
             # by the empty space too (a dummy particle under a contact line then

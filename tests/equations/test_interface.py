@@ -8,7 +8,7 @@ from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.interface import (ColorGradientFreeSurface, ColorGradientNumberDensity,
                                        CurvatureRenormalized,
                                        CurvatureSmoothing, NormalSmoothing,
-                                       UnitNormalFreeSurface, UnitNormalThreshold)
+                                       UnitNormalThreshold)
 from tests.helpers import evaluate, fluid_array, lattice, rings, shells
 
 KERNEL = WendlandQuintic(dim=2)
@@ -215,10 +215,10 @@ def test_normal_smoothing_keeps_a_flat_interface_s_normal():
 # -- a free surface (no second phase) ----------------------------------------------
 
 def free_surface_groups(name, dx, smoothing=False, detection=True):
-    unit = (UnitNormalFreeSurface(dest=name, sources=None, epsilon=EPS) if detection else
-            UnitNormalThreshold(dest=name, sources=None, epsilon=EPS))
-    g = [Group(equations=[ColorGradientFreeSurface(dest=name, sources=[name], volume=dx * dx),
-                          unit], real=False),
+    grad = ColorGradientFreeSurface(dest=name, sources=[name], volume=dx * dx)
+    unit = UnitNormalThreshold(dest=name, sources=None, epsilon=EPS,
+                               support_cut=0.94 * 2 if detection else None)
+    g = [Group(equations=[grad, unit], real=False),
          Group(equations=[CurvatureRenormalized(dest=name, sources=[name], dim=2)],
                real=False)]
     if smoothing:
