@@ -133,8 +133,8 @@ QUICK_NX = {'static_drop': [10, 20], 'squircle': [10, 20], 'layered_poiseuille':
             'coalescing_bubbles': [20, 40], 'sessile_drop': [10, 20],
             'droplet_in_airflow': [8, 12]}
 # ~1 h or more on one core each (the sessile drop's gravity sweep: ~15 min at nx 20, its
-# trend in Eo is measured at nx 10); not in the default plan (run them alone into
-# run_dir(...) of --work, then `mpsph validate --cases ... --reprocess` reports them)
+# trend in Eo is measured at nx 10); not in the default plan (run one alone:
+# `mpsph validate --cases CASE --variants LABEL --nx NX`)
 SKIP = {('static_drop', 'ratio 1000', 40),
         ('cavity', 'Re 100, ISPH single', 100), ('cavity', 'Re 100, WCSPH', 100),
         ('cavity', 'Re 100, ISPH single, no shifting', 100),
@@ -221,23 +221,48 @@ def main(argv=None):
     ap.add_argument('--cases', nargs='*', default=sorted(PLAN), choices=sorted(PLAN))
     ap.add_argument('--reprocess', action='store_true',
                     help='Post-process runs already in --work again instead of rerunning.')
+    ap.add_argument('--variants', nargs='*', metavar='LABEL',
+                    help='Only these variants (their labels in the report); the other '
+                         'rows of the report are kept.')
+    ap.add_argument('--nx', nargs='*', type=int, metavar='NX',
+                    help='Only these resolutions (also those SKIP leaves out of the plan); '
+                         'the other rows of the report are kept.')
     args = ap.parse_args(argv)
+    labels = [label for case in args.cases for label, _ in PLAN[case][0]]
+    unknown = sorted(set(args.variants or ()) - set(labels))
+    if unknown:
+        ap.error(f'--variants: {unknown} are not variants of {args.cases}; they are: '
+                 f'{labels}')
     os.makedirs(args.out, exist_ok=True)
-    # keep the rows of cases not run this time
-    table = []
-    old = os.path.join(args.out, 'validation.json')
-    if os.path.exists(old):
-        with open(old) as f:
-            table = [r for r in json.load(f) if r['case'] not in args.cases]
+    table = load_table(args.out)
+
+    def selected(case, label, nx):
+        return (case in args.cases and (args.variants is None or label in args.variants)
+                and (args.nx is None or nx in args.nx))
+
+    if not (args.variants or args.nx):
+        # the cases run this time are reported afresh; the other cases' rows are kept
+        table = [r for r in table if r['case'] not in args.cases]
+    # else every row is kept in its place, and a row run again replaces its old one
     for case in args.cases:
         variants, nxs, keys = PLAN[case]
         if args.quick:
             nxs = QUICK_NX[case]
+        if args.nx:
+            nxs = sorted(set(nxs) | set(args.nx))
         for label, extra in variants:
             prev = None
             for nx in nxs:
-                if (case, label, nx) in SKIP and not (args.reprocess and os.path.exists(
-                        os.path.join(run_dir(case, nx, extra, args.work), 'history.json'))):
+                if not selected(case, label, nx):
+                    # the order of a rerun row against a kept coarser row
+                    kept = [r for r in table if (r['case'], r['variant'], r['nx'])
+                            == (case, label, nx) and 'failed' not in r['result']]
+                    prev = kept[0]['result'] if kept else None
+                    continue
+                if (case, label, nx) in SKIP and args.nx is None and not (
+                        args.reprocess and os.path.exists(
+                            os.path.join(run_dir(case, nx, extra, args.work),
+                                         'history.json'))):
                     continue
                 res, out = run_one(case, nx, extra, args.work, args.reprocess)
                 row = {'case': case, 'variant': label, 'nx': nx, 'result': res}
@@ -251,11 +276,36 @@ def main(argv=None):
                         row['order'] = {k: order(prev['errors'].get(k), res['errors'].get(k))
                                         for k in keys}
                     prev = res
-                table.append(row)
+                else:
+                    prev = None
+                if args.variants or args.nx:
+                    # another `mpsph validate` may have written rows meanwhile
+                    table = load_table(args.out)
+                merge_row(table, row)
                 print(case, label, nx, 'failed' if 'failed' in res else
                       {k: cell(res, k) for k in keys}, flush=True)
                 write_report(table, args.out)
     return 0
+
+
+def load_table(outdir):
+    path = os.path.join(outdir, 'validation.json')
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return json.load(f)
+
+
+def merge_row(table, row):
+    """Put ``row`` in ``table`` in place of the row of its case, variant and nx, else
+    after the last row of its case, else at the end."""
+    key = (row['case'], row['variant'], row['nx'])
+    for i, r in enumerate(table):
+        if (r['case'], r['variant'], r['nx']) == key:
+            table[i] = row
+            return
+    last = [i for i, r in enumerate(table) if r['case'] == row['case']]
+    table.insert(last[-1] + 1 if last else len(table), row)
 
 
 def cell(res, key):

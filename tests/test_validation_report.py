@@ -1,4 +1,7 @@
-"""The validation report marks rows run with a previous model of the case."""
+"""The validation report: rows run with a previous model of the case are marked; one
+row run again replaces its old one."""
+import pytest
+
 from mpsph import validation as V
 
 
@@ -33,3 +36,39 @@ def test_rows_of_an_older_model_are_marked(tmp_path):
     text = (tmp_path / 'README.md').read_text()
     assert '| theta 30 † | 10 |' in text
     assert 'before the current normal_smoothing = True (' in text
+
+
+def test_one_row_run_again_replaces_its_old_row_in_place(tmp_path, monkeypatch, capsys):
+    """``mpsph validate --variants LABEL --nx NX`` runs that row alone: the report keeps
+    every other row where it was, and the new row's order is taken against the kept
+    coarser row of its variant."""
+    out = tmp_path / 'report'
+    out.mkdir()
+    table = [row('theta 50, Eo 1', 10, {}), row('theta 50, Eo 50', 10, {}),
+             row('theta 50, Eo 50', 20, {}), row('theta 90', 10, {})]
+    table[1]['result']['errors']['height'] = 0.04
+    V.write_report(table, str(out))
+    ran = []
+
+    def run_one(case, nx, extra, workdir, reprocess=False):
+        ran.append((case, nx, extra))
+        res = row('', nx, {})['result']
+        res['errors'] = {'height': 0.01}
+        return res, str(tmp_path)
+
+    monkeypatch.setattr(V, 'run_one', run_one)
+    V.main(['--out', str(out), '--work', str(tmp_path / 'runs'), '--cases', 'sessile_drop',
+            '--variants', 'theta 50, Eo 50', '--nx', '20'])
+    assert ran == [('sessile_drop', 20, ['--eo', '50'])]
+    new = V.load_table(str(out))
+    assert [(r['variant'], r['nx']) for r in new] == [(r['variant'], r['nx']) for r in table]
+    assert new[2]['result']['errors'] == {'height': 0.01}
+    assert new[2]['order']['height'] == 2.0          # log2(0.04 / 0.01)
+    assert new[0] == table[0] and new[3] == table[3]
+    # a row not yet in the report goes after its case's last row
+    V.main(['--out', str(out), '--work', str(tmp_path / 'runs'), '--cases', 'sessile_drop',
+            '--variants', 'theta 90', '--nx', '40'])
+    assert [(r['variant'], r['nx']) for r in V.load_table(str(out))][-1] == ('theta 90', 40)
+    with pytest.raises(SystemExit):
+        V.main(['--out', str(out), '--cases', 'sessile_drop', '--variants', 'theta 45'])
+    assert "--variants: ['theta 45'] are not variants of" in capsys.readouterr().err
