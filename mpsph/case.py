@@ -240,10 +240,12 @@ class MpsphCase(Application):
     def _blow_up(self, solver, why):
         self.blew_up = f"blew up in step {solver.count + 1} (t = {solver.t + solver.dt:.6g}): {why}"
         self._save_history()
-        # outputs are written before post_step, so every file on disk predates
-        # the failed check; the newest is the last good one
+        # outputs are written before post_step, so every file this run wrote predates
+        # the failed check; the newest is the last good one (a file older than the
+        # run is another run's, into the same directory)
         files = sorted(f for f in os.listdir(self.output_dir)
-                       if f.endswith(('.hdf5', '.npz')))
+                       if f.endswith(('.hdf5', '.npz')) and os.path.getmtime(
+                           os.path.join(self.output_dir, f)) >= self._started)
         last = files[-1] if files else 'none'
         raise BlowUpError(
             f"mpsph: {self.case_name} blew up in step {solver.count + 1} "
@@ -253,6 +255,8 @@ class MpsphCase(Application):
     def setup(self, argv=None):
         self.history = []
         self._box = None
+        # whole seconds: some file systems keep a file's time to the second
+        self._started = math.floor(time.time())
         super().setup(argv)
 
     def solve(self):

@@ -118,9 +118,14 @@ def test_opencl_matches_openmp(case, args, names, tmp_path):
 
 def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     """Density ratio 1000 with equal sound speeds is unstable (the light phase is
-    1000 times softer): the run must stop with a message naming the last good file."""
+    1000 times softer): the run must stop with a message naming the last good file,
+    not a newer-named one an earlier run left in the same directory."""
     import subprocess
     import sys
+    import time
+    stale = tmp_path / 'zzz_99999.hdf5'
+    stale.write_bytes(b'')
+    os.utime(stale, (time.time() - 3600, time.time() - 3600))
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '10',
            '--density-ratio', '1000', '--viscosity-ratio', '100', '--c-ratio', '1',
            '--t-end', '0.2',
@@ -130,7 +135,7 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     msg = proc.stderr.strip().splitlines()[-1]
     assert 'blew up in step' in msg and 'Last good output' in msg
     last = msg.split('Last good output: ')[1]
-    assert os.path.exists(last)
+    assert os.path.exists(last) and last != str(stale)
     from pysph.solver.utils import load
     arrays = load(last)['arrays']
     assert all(np.all(np.isfinite(pa.u)) for pa in arrays.values())
