@@ -419,8 +419,14 @@ class SessileDrop(MpsphCase):
 
     def evaluate(self, run, last):
         from mpsph.postprocess.interface import phase_statistics
-        from mpsph.postprocess.wetting import profile_distance
+        from mpsph.postprocess.wetting import pieces, profile_distance
         p = run['parameters']
+        liquid = last['arrays']['liquid']
+        real = liquid.tag == 0
+        # a drop that broke up is no cap: link the particles closer than 1.5 Δx
+        parts = pieces(liquid.x[real], liquid.y[real], 1.5 * p['radius'] / p['nx'],
+                       p['width'])
+        share = len(parts[0]) / max(int(real.sum()), 1)
         shapes = self.shape_series(p)
         fin = shapes[-1]
         area = phase_statistics(last['arrays']['liquid'])['area']
@@ -454,6 +460,13 @@ class SessileDrop(MpsphCase):
             'theta_right_t': [s['theta_right'] for s in shapes],
             'height_t': [s['height'] for s in shapes],
         }
+        metrics['pieces'] = len(parts)
+        metrics['largest_piece_share'] = share
+        if share < 0.99:
+            metrics['failure'] = (
+                f"the drop broke up by t = {fin['t']:.4g}: {len(parts)} pieces, the "
+                f"largest {100 * share:.0f} % of the liquid's particles (its shape is "
+                "no sessile drop's)")
         theta_local = 0.5 * (metrics['theta_left'] + metrics['theta_right'])
         metrics['theta_local'] = theta_local
         reference = {'theta': theta, 'height': ref['h'], 'base': ref['w']}

@@ -14,6 +14,12 @@ class BlowUpError(RuntimeError):
     """The simulation produced non-finite or runaway values."""
 
 
+class ResultError(RuntimeError):
+    """The run finished but its final state is not the case's (a sessile drop that broke
+    up): its errors against the reference measure nothing. results.json is written
+    with the reason in ``metrics['failure']``."""
+
+
 def backend_name():
     """The backend this process runs on, from compyle's configuration."""
     from compyle.config import get_config
@@ -336,6 +342,9 @@ class MpsphCase(Application):
         with open(path, 'w') as f:
             json.dump(results, f, indent=2)
         self.results = results
+        if metrics.get('failure'):
+            raise ResultError(f"mpsph: {self.case_name}: {metrics['failure']}. "
+                              f"Results kept: {path}")
         return results
 
 
@@ -491,5 +500,5 @@ class PeriodicChannelCase(MpsphCase):
         return x[fluid], y[fluid], x[~fluid], y[~fluid]
 
 
-__all__ = ['MpsphCase', 'PeriodicDropCase', 'PeriodicChannelCase', 'BlowUpError', 'ParameterError',
-           'backend_name']
+__all__ = ['MpsphCase', 'PeriodicDropCase', 'PeriodicChannelCase', 'BlowUpError', 'ResultError',
+           'ParameterError', 'backend_name']

@@ -3,6 +3,10 @@
 
 Modelled on ``pysph run``; PySPH cannot discover third-party examples, so the cases
 are looked up in :mod:`mpsph.examples` (installed with the package).
+
+``mpsph run`` exits with 3 when the run blew up (the message names the last good output)
+and with 4 when it finished in a state that is not the case's (a sessile drop that broke
+up; results.json is kept, the reason in its ``metrics['failure']``).
 """
 import importlib
 import importlib.util
@@ -97,12 +101,15 @@ def main(argv=None):
         if rest[0] in ('--list', '-l'):
             list_cases()
             return 0
-        from mpsph.case import BlowUpError
+        from mpsph.case import BlowUpError, ResultError
         try:
             run_case(rest[0], rest[1:])
         except BlowUpError as exc:
             print(exc, file=sys.stderr)
             return 3
+        except ResultError as exc:
+            print(exc, file=sys.stderr)
+            return 4
         return 0
     if cmd == 'validate':
         from mpsph.validation import main as vmain

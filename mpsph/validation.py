@@ -191,9 +191,12 @@ def run_one(case, nx, extra, workdir, reprocess=False):
         if blew_up:
             return {'case': case, 'failed': f'mpsph: {case} {blew_up}'}, out
         # post-process the existing run again (after a change of metrics)
-        cmd = [sys.executable, '-c', 'import sys, glob; from mpsph.cli import load_case; '
-               'app = load_case(sys.argv[1])(); '
-               'app.post_process(glob.glob(sys.argv[2] + "/*.info")[0])', case, out]
+        # as `mpsph run` reports a finished run whose state is not the case's
+        cmd = [sys.executable, '-c', 'import sys, glob\n'
+               'from mpsph.cli import load_case\nfrom mpsph.case import ResultError\n'
+               'try:\n    load_case(sys.argv[1])().post_process(glob.glob(sys.argv[2] + '
+               '"/*.info")[0])\n'
+               'except ResultError as exc:\n    sys.exit(str(exc))', case, out]
         proc = subprocess.run(cmd, capture_output=True, text=True)
         res = None
         if proc.returncode == 0:
@@ -351,7 +354,8 @@ def write_report(table, outdir):
             res = r['result']
             if 'failed' in res:
                 why = res['failed'].strip().splitlines()[-1] if res['failed'].strip() else ''
-                why = re.sub(r'\. Last good output.*', '', why.replace('|', '/'))[:160]
+                why = re.sub(r'\. (Last good output|Results kept).*', '',
+                             why.replace('|', '/'))[:160]
                 lines.append(f"| {r['variant']} | {r['nx']} | failed: {why} | | | | " +
                              ' | '.join('' for _ in keys) + ' | |')
                 continue

@@ -13,6 +13,8 @@ measured through the liquid, in degrees.
   extrapolated to the wall: the contact-line position and the angle of the tangent,
   :math:`\theta = \operatorname{atan2}(y', \mp x')` (right/left contact line). These
   follow a moving drop's advancing and receding angles.
+- **Pieces** (:func:`pieces`): the liquid's connected parts, so that a drop that broke up
+  is reported as such and not measured as one cap.
 """
 import math
 
@@ -141,3 +143,48 @@ def integrated_position(t, u, x0=0.0):
         raise ValueError('mpsph: integrated_position needs t and u of one shape (1D)')
     steps = 0.5 * (u[1:] + u[:-1]) * np.diff(t)
     return x0 + np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def pieces(x, y, link, length=None):
+    """The connected parts of the point set (x, y): two points are linked when closer
+    than ``link``; periodic in x with period ``length`` (None: not periodic). Returns a
+    list of index arrays, largest first."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if not link > 0:
+        raise ValueError(f'mpsph: pieces needs link > 0, got {link}')
+    n = x.size
+    ncx = max(int(length // link), 1) if length else None
+    cx = np.floor((np.mod(x, length) if length else x) / link).astype(int)
+    cy = np.floor(y / link).astype(int)
+    if ncx is not None:
+        cx = np.minimum(cx, ncx - 1)
+    cells = {}
+    for i, key in enumerate(zip(cx.tolist(), cy.tolist())):
+        cells.setdefault(key, []).append(i)
+    label = np.full(n, -1)
+    parts = []
+    for start in range(n):
+        if label[start] >= 0:
+            continue
+        label[start] = len(parts)
+        stack, members = [start], [start]
+        while stack:
+            i = stack.pop()
+            for dx in (-1, 0, 1):
+                kx = cx[i] + dx
+                if ncx is not None:
+                    kx %= ncx
+                for dy in (-1, 0, 1):
+                    for j in cells.get((kx, cy[i] + dy), ()):
+                        if label[j] >= 0:
+                            continue
+                        ddx = x[j] - x[i]
+                        if length:
+                            ddx -= length * round(ddx / length)
+                        if ddx * ddx + (y[j] - y[i]) ** 2 < link * link:
+                            label[j] = len(parts)
+                            stack.append(j)
+                            members.append(j)
+        parts.append(np.array(members))
+    return sorted(parts, key=len, reverse=True)

@@ -161,7 +161,8 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tm
     of 158 particles (10 s, against 195 s for 1 250 with the gas): about 3° steeper than
     θ_D, within 2 % of the cap's height. Spreading to 30° the drop thins to a film a few
     particles thick and breaks up at t = 10.6, stopping with the blow-up message.
-    Asserted: what was measured (within 1.5° and 2 %, at rest; the stop at 30°)."""
+    Asserted: what was measured (within 1.5° and 2 %, at rest; the stop at 30°), and
+    that a drop split in two is reported as broken up."""
     import json
     import subprocess
     import sys
@@ -174,6 +175,25 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tm
         assert abs(m['theta_fit'] - expect) < 1.5, (theta, m['theta_fit'])
         assert res['errors']['height'] < 0.02, res['errors']
         assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
+        assert m['pieces'] == 1 and m['largest_piece_share'] == 1.0
+    # a drop split in two (its right half moved 10 Δx away in the last output) is
+    # reported as broken up, not measured as a cap
+    import glob
+    import h5py
+    import numpy as np
+    from mpsph.case import ResultError
+    from mpsph.cli import load_case
+    out = tmp_path / 'g90'
+    last = sorted(glob.glob(str(out / '*.hdf5')))[-1]
+    with h5py.File(last, 'r+') as f:
+        x = f['particles/liquid/arrays/x']
+        xs = x[...]
+        xs[xs > np.median(xs)] += 1.0
+        x[...] = xs
+    with pytest.raises(ResultError, match='broke up by t = 20: 2 pieces, the largest 5'):
+        load_case('sessile_drop')().post_process(glob.glob(str(out / '*.info'))[0])
+    with open(out / 'results.json') as f:
+        assert 'broke up' in json.load(f)['metrics']['failure']
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'sessile_drop', '--nx', '10',
            '--theta', '30', '--no-gas', '-d', str(tmp_path / 'g30'), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)

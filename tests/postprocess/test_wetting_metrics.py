@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from mpsph.postprocess.wetting import (circle_fit_angle, contact_line_angles, fit_circle,
-                                       height_and_base, profile_distance)
+                                       height_and_base, pieces, profile_distance)
 from mpsph.reference import sessile_cap
 
 
@@ -74,3 +74,29 @@ def test_integrated_position_follows_a_film_that_wraps_the_periodic_box():
     assert abs(xc[-1] - exact[-1]) > 1.0         # length 9 > L: the circular mean is off
     with pytest.raises(ValueError):
         integrated_position(t, uc[:-1])
+
+
+def test_pieces_of_a_puddle_split_in_two_across_the_periodic_boundary():
+    """The Eo 50 puddle at R0/Δx = 10 (measured, stop 27) ruptured in the middle and its
+    halves joined across the periodic boundary: the liquid's connected parts."""
+    dx, L, link = 0.1, 10.0, 0.15
+    gx, gy = np.meshgrid(np.arange(0.5 * dx, L, dx), np.arange(0.5 * dx, 0.3, dx))
+    x, y = gx.ravel(), gy.ravel()
+    col = np.round(x / dx - 0.5).astype(int)           # 0 … 99
+    # the whole periodic strip, shifted by any amount: one piece
+    assert len(pieces(np.mod(x + 3.33, L), y, link, L)) == 1
+    # a gap in the middle: the halves are joined across the periodic boundary
+    mid = (col != 49) & (col != 50)                   # a gap of 3 Δx
+    assert len(pieces(x[mid], y[mid], link, L)) == 1
+    parts = pieces(x[mid], y[mid], link)
+    assert [len(p) for p in parts] == [mid.sum() // 2] * 2
+    # a gap in the middle and one at the boundary: two halves
+    both = mid & (col != 0) & (col != 99)
+    parts = pieces(x[both], y[both], link, L)
+    assert [len(p) for p in parts] == [both.sum() // 2] * 2
+    assert sorted(np.unique(np.round(x[both][parts[0]] // 5))) in ([0.0], [1.0])
+    # a stray particle is a piece of its own; the largest piece comes first
+    parts = pieces(np.append(x, 5.0), np.append(y, 2.0), link, L)
+    assert [len(p) for p in parts] == [x.size, 1]
+    with pytest.raises(ValueError, match='link > 0'):
+        pieces(x, y, 0.0)
