@@ -465,7 +465,7 @@ class SessileDrop(MpsphCase):
         if share < 0.99:
             metrics['failure'] = (
                 f"the drop broke up by t = {fin['t']:.4g}: {len(parts)} pieces, the "
-                f"largest {100 * share:.0f} % of the liquid's particles (its shape is "
+                f"largest {100 * share:.1f} % of the liquid's particles (its shape is "
                 "no sessile drop's)")
         theta_local = 0.5 * (metrics['theta_left'] + metrics['theta_right'])
         metrics['theta_local'] = theta_local

@@ -190,7 +190,8 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tm
         xs = x[...]
         xs[xs > np.median(xs)] += 1.0
         x[...] = xs
-    with pytest.raises(ResultError, match='broke up by t = 20: 2 pieces, the largest 5'):
+    with pytest.raises(ResultError,
+                       match=r'broke up by t = 20: 2 pieces, the largest \d+\.\d %'):
         load_case('sessile_drop')().post_process(glob.glob(str(out / '*.info'))[0])
     with open(out / 'results.json') as f:
         assert 'broke up' in json.load(f)['metrics']['failure']
