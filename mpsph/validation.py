@@ -10,6 +10,7 @@ import json
 import math
 import os
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -181,7 +182,7 @@ def run_dir(case, nx, extra, workdir):
                                                       if extra else ''))
 
 
-def run_one(case, nx, extra, workdir, reprocess=False):
+def run_one(case, nx, extra, workdir, reprocess=False, run_args=()):
     out = run_dir(case, nx, extra, workdir)
     t0 = time.perf_counter()
     hist_path = os.path.join(out, 'history.json')
@@ -203,7 +204,7 @@ def run_one(case, nx, extra, workdir, reprocess=False):
             with open(os.path.join(out, 'results.json')) as f:
                 res = json.load(f)
     else:
-        res, proc = run_in_subprocess(case, ['--nx', str(nx)] + extra, out)
+        res, proc = run_in_subprocess(case, ['--nx', str(nx)] + extra + list(run_args), out)
     if res is None:
         return {'case': case, 'failed': proc.stderr[-1500:]}, out
     res['total_s'] = time.perf_counter() - t0
@@ -230,7 +231,12 @@ def main(argv=None):
     ap.add_argument('--nx', nargs='*', type=int, metavar='NX',
                     help='Only these resolutions (also those SKIP leaves out of the plan); '
                          'the other rows of the report are kept.')
+    ap.add_argument('--run-args', default='', metavar='ARGS',
+                    help='PySPH options added to every run, e.g. --run-args="--cuda --use-double" '
+                         '(the report marks a row run on another backend than serial '
+                         'Cython with its backend).')
     args = ap.parse_args(argv)
+    run_args = shlex.split(args.run_args)
     labels = [label for case in args.cases for label, _ in PLAN[case][0]]
     unknown = sorted(set(args.variants or ()) - set(labels))
     if unknown:
@@ -267,7 +273,7 @@ def main(argv=None):
                             os.path.join(run_dir(case, nx, extra, args.work),
                                          'history.json'))):
                     continue
-                res, out = run_one(case, nx, extra, args.work, args.reprocess)
+                res, out = run_one(case, nx, extra, args.work, args.reprocess, run_args)
                 row = {'case': case, 'variant': label, 'nx': nx, 'result': res}
                 if 'failed' not in res:
                     for f in os.listdir(out):
@@ -338,7 +344,8 @@ def write_report(table, outdir):
         json.dump(table, f, indent=1)
     lines = ['# Validation report', '',
              'Written by `mpsph validate` (one process per run, serial Cython backend, '
-             'one core of the 2-core CI machine kind). Errors are relative and '
+             'one core of the 2-core CI machine kind; a row run on another backend is '
+             'marked with it, [cuda]). Errors are relative and '
              'dimensionless; "order" is log2(error(nx/2)/error(nx)).', '']
     for case in dict.fromkeys(r['case'] for r in table):
         rows = [r for r in table if r['case'] == case]
@@ -369,6 +376,8 @@ def write_report(table, outdir):
             lacks = {k for k, v in current.items() if params.get(k) != v}
             older |= lacks
             mark = ' †' if lacks else ''
+            if res.get('backend', 'cython') != 'cython':
+                mark += f" [{res['backend']}]"
             lines.append(f"| {r['variant']}{mark} | {r['nx']} | {n} | {res['steps']} | "
                          f"{1e3 * tps:.2f} | {1e6 * tps / max(n, 1):.2f} | {errs} | {ods} |")
         if any('*' in ln for ln in lines[-len(rows):]):

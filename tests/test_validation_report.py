@@ -50,10 +50,11 @@ def test_one_row_run_again_replaces_its_old_row_in_place(tmp_path, monkeypatch, 
     V.write_report(table, str(out))
     ran = []
 
-    def run_one(case, nx, extra, workdir, reprocess=False):
-        ran.append((case, nx, extra))
+    def run_one(case, nx, extra, workdir, reprocess=False, run_args=()):
+        ran.append((case, nx, extra + list(run_args)))
         res = row('', nx, {})['result']
         res['errors'] = {'height': 0.01}
+        res['backend'] = 'cuda' if '--cuda' in run_args else 'cython'
         return res, str(tmp_path)
 
     monkeypatch.setattr(V, 'run_one', run_one)
@@ -65,10 +66,14 @@ def test_one_row_run_again_replaces_its_old_row_in_place(tmp_path, monkeypatch, 
     assert new[2]['result']['errors'] == {'height': 0.01}
     assert new[2]['order']['height'] == 2.0          # log2(0.04 / 0.01)
     assert new[0] == table[0] and new[3] == table[3]
-    # a row not yet in the report goes after its case's last row
+    # a row not yet in the report goes after its case's last row; a row run on another
+    # backend (--run-args) is marked with it
     V.main(['--out', str(out), '--work', str(tmp_path / 'runs'), '--cases', 'sessile_drop',
-            '--variants', 'theta 90', '--nx', '40'])
+            '--variants', 'theta 90', '--nx', '40', '--run-args', '--cuda --use-double'])
+    assert ran[-1] == ('sessile_drop', 40, ['--theta', '90', '--cuda', '--use-double'])
     assert [(r['variant'], r['nx']) for r in V.load_table(str(out))][-1] == ('theta 90', 40)
+    text = (out / 'README.md').read_text()
+    assert '| theta 90 † [cuda] | 40 |' in text and '| theta 90 † | 10 |' in text
     with pytest.raises(SystemExit):
         V.main(['--out', str(out), '--cases', 'sessile_drop', '--variants', 'theta 45'])
     assert "--variants: ['theta 45'] are not variants of" in capsys.readouterr().err
