@@ -429,7 +429,7 @@ class SessileDrop(MpsphCase):
         share = len(parts[0]) / max(int(real.sum()), 1)
         shapes = self.shape_series(p)
         fin = shapes[-1]
-        area = phase_statistics(last['arrays']['liquid'])['area']
+        area = phase_statistics(liquid)['area']
         ref = self.exact(area, p)
         theta = p['theta']
         R0 = p['radius']
