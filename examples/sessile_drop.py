@@ -82,12 +82,15 @@ liquid alone: the free surface's CSF (:class:`mpsph.equations.interface.ColorGra
 the empty space counting as colour 0, the force doubled since the particles carry half
 the band; a normal only where the kernel support is cut), the continuity density (a
 summed one is cut by the empty space), the wall's colour from the distance to the free
-surface continued at θ_D (:class:`mpsph.equations.wetting.FreeSurfaceDistance`) and its
-pressure only where that colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`),
-no lid. It costs 1/20 of the run with the gas, but the gas matters: at R0/Δx = 10 the
-drops stop 3° steep (90°: 93.4°, height +1.3 %; 50°: 53.0°, +1.7 %), the 30° drop thins
-to a film and breaks up at t = 10.6, the 150° drop, retracting, jumps off the wall by
-t = 1.4, and at R0/Δx = 20 the 50° and 90° drops break up (t = 7.2, 17.8; docs/benchmarks,
+surface continued at θ_D (:class:`mpsph.equations.wetting.FreeSurfaceDistance`), its
+pressure only where that colour is (:class:`mpsph.equations.wetting.WallPressureFreeSurface`)
+and the wall-normal part of its pressure term too
+(:class:`mpsph.equations.wetting.PressureForceWallFreeSurface`), no shift in the wetting
+band (:class:`mpsph.equations.wetting.WettingBandShiftOff`), no lid. It costs 1/20 of the
+run with the gas, and it is enough at 90°: 91.8° (height +0.4 %) at R0/Δx = 10, 90.2°
+(+0.04 %) at 20. Elsewhere the gas matters: the 50° drop stops 2.5° steep at R0/Δx = 10
+(height +1.8 %) and breaks up at t = 13.9 at 20, the 30° drop breaks up while spreading
+(t = 3.3) and the 150° drop, retracting, jumps off the wall (t = 1.5; docs/benchmarks,
 "Wetting"). The contour of the gas-free drop is the c = 0.5 level of
 the liquid's unnormalised colour with the substrate's. Defaults: R0 = 1, σ = 1,
 ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:

@@ -87,8 +87,11 @@ class ContactAngleNormal(Equation):
         the sessile drop (``docs/benchmarks``): a narrower δ helps at 50° and 90°
         and hurts at 30°.
 
+    The blend α_a is kept in ``walpha`` (0 where the normal was left alone), for
+    :class:`WettingBandShiftOff`.
+
     Properties: ``d_nhx, d_nhy, d_nhz``, ``d_nflag``, ``d_cwx, d_cwy, d_cwz``,
-    ``d_cwd``, ``d_cww``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
+    ``d_cwd``, ``d_cww``, ``d_walpha``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
     """
 
     def __init__(self, dest, sources, theta, width):
@@ -118,7 +121,7 @@ class ContactAngleNormal(Equation):
         d_cww[d_idx] += WIJ
 
     def post_loop(self, d_idx, d_nhx, d_nhy, d_nhz, d_nflag, d_cwx, d_cwy, d_cwz,
-                  d_cwd, d_cww):
+                  d_cwd, d_cww, d_walpha):
         wn = sqrt(d_cwx[d_idx] * d_cwx[d_idx] + d_cwy[d_idx] * d_cwy[d_idx] +
                   d_cwz[d_idx] * d_cwz[d_idx])
         if d_cww[d_idx] > 1e-12:
@@ -140,8 +143,10 @@ class ContactAngleNormal(Equation):
         d = d_cwd[d_idx]
         if d < 0.0:
             d = 0.0
+        d_walpha[d_idx] = 0.0
         if d_nflag[d_idx] > 0.5 and d < self.width and wn > 1e-12 and tm > 1e-6:
             alpha = 0.5 * (1.0 + cos(self.k_blend * d))
+            d_walpha[d_idx] = alpha
             mx = (alpha * (tx / tm * self.sin_t - px * self.cos_t) +
                   (1.0 - alpha) * d_nhx[d_idx])
             my = (alpha * (ty / tm * self.sin_t - py * self.cos_t) +
@@ -285,6 +290,106 @@ class WallPressureFreeSurface(Equation):
 
     def post_loop(self, d_idx, d_p, d_color):
         d_p[d_idx] *= d_color[d_idx]
+
+
+class PressureForceWallFreeSurface(Equation):
+    r"""**A wetting wall's pressure term beside a free surface: its wall-normal part where the liquid is**
+
+    The pressure term of a liquid particle *a* over the dummy particles *w* of a wetting
+    wall, the density-weighted form of
+    :class:`mpsph.equations.momentum.PressureForceDensityWeighted` (or the Θ form,
+    ``density_weighted=False``), with the part along the wall's normal
+    :math:`\mathbf{n}_w` weighted by the dummy's colour :math:`c_w`
+    (:class:`WallColorSignedDistance`):
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= -\frac{1}{m_a}\sum_w
+        \left(\frac{1}{\Theta_a^2} + \frac{1}{\Theta_w^2}\right)\tilde p_{aw}
+        \left[\nabla_a W_{aw} - (1 - c_w)(\nabla_a W_{aw}\cdot\mathbf{n}_w)\,
+        \mathbf{n}_w\right],
+
+    with :math:`\tilde p_{aw} = (\rho_w p_a + \rho_a p_w)/(\rho_a + \rho_w)`. Under the
+    liquid (:math:`c_w = 1`) it is the plain term; beyond the contact line
+    (:math:`c_w \to 0`) the dummy particles still hold the liquid off the wall along
+    it (the tangential part), but no longer lift it.
+
+    Why: the free surface's CSF balances the truncated pressure sum particle by
+    particle through :math:`\nabla\tilde c`, which counts a dummy particle with its
+    colour, while the pressure sum counts it whole (the liquid particle's own
+    pressure pushes off it). Beyond the contact line that leaves
+    :math:`2p\sum_w(1 - c_w)\nabla W V` over, up and inward: measured on the gas-free
+    90° drop (R0/Δx = 10), its feet were pulled in by 0.6 Δx and lifted, the drop
+    3.4° steep and 3 % short at the base. With the gas, the gas particles above those
+    dummy particles push back. Only the wall-normal part is the lift: weighting the
+    whole term, or only its tangential part, measured worse (``docs/benchmarks``,
+    "Wetting"). Used with :class:`WettingBandShiftOff`; without it the 50° drop's tip
+    was thrown off at t = 9.9.
+
+    Parameters
+    ----------
+    density_weighted : bool
+        The density-weighted inter-particle pressure (the scheme's ``pressure =
+        'density_weighted'``); False: the Θ form :math:`p_a/\Theta_a^2 + p_w/\Theta_w^2`.
+
+    Properties: ``d_au, d_av, d_aw``, ``d_p``, ``d_rho``, ``d_m``, ``s_p``, ``s_rho``,
+    ``s_m``, ``s_color``, ``s_wnx, s_wny, s_wnz``. Adds to the accelerations: after the
+    pressure term over the other sources.
+    """
+
+    def __init__(self, dest, sources, density_weighted=True):
+        self.density_weighted = 1.0 if density_weighted else 0.0
+        super().__init__(dest, sources)
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_p, d_rho, d_m, s_idx, s_p, s_rho, s_m,
+             s_color, s_wnx, s_wny, s_wnz, DWIJ):
+        rhoa = d_rho[d_idx]
+        rhob = s_rho[s_idx]
+        tha = rhoa / d_m[d_idx]
+        thb = rhob / s_m[s_idx]
+        if self.density_weighted > 0.5:
+            pab = (rhob * d_p[d_idx] + rhoa * s_p[s_idx]) / (rhoa + rhob)
+            fac = -pab * (1.0 / (tha * tha) + 1.0 / (thb * thb)) / d_m[d_idx]
+        else:
+            fac = -(d_p[d_idx] / (tha * tha) + s_p[s_idx] / (thb * thb)) / d_m[d_idx]
+        dn = (s_color[s_idx] - 1.0) * (DWIJ[0] * s_wnx[s_idx] + DWIJ[1] * s_wny[s_idx] +
+                                       DWIJ[2] * s_wnz[s_idx])
+        d_au[d_idx] += fac * (DWIJ[0] + dn * s_wnx[s_idx])
+        d_av[d_idx] += fac * (DWIJ[1] + dn * s_wny[s_idx])
+        d_aw[d_idx] += fac * (DWIJ[2] + dn * s_wnz[s_idx])
+
+
+class WettingBandShiftOff(Equation):
+    r"""**No particle shift in a free surface's wetting band**
+
+    After :class:`mpsph.equations.shifting.InterfaceShiftVelocity` (same group, after
+    it), the shift velocity of a particle whose normal :class:`ContactAngleNormal`
+    turned (:math:`\alpha_a > 0`, ``walpha``: within the blending width of the wall) is
+    set to zero:
+
+    .. math::
+
+        \mathbf{u}^s_a \leftarrow \mathbf{0} \qquad (\alpha_a > 0).
+
+    Why: there the normal is turned to θ_D, so the shift's tangential projection
+    keeps the concentration gradient's part along the turned normal's tangent, which
+    at a free contact line has the wall's push in it: measured on the gas-free 50° and
+    90° drops (R0/Δx = 10, :class:`PressureForceWallFreeSurface`), the outermost
+    particle crept out and up (|u| 0.01 → 0.04), its neighbours fell behind (∇·r from
+    1.1 to 0.4 of d), its curvature, from a fan of normals, turned negative and the
+    CSF threw it off (t = 9.9 at 50°; t = 16 at 90° with its curvature restored
+    otherwise). With the gas, the gas particles beyond the tip hold it. The bulk and
+    the surface above the band keep their shift, which heals the lattice a spreading
+    drop leaves behind.
+
+    Properties: ``d_us, d_vs, d_ws``, ``d_walpha``.
+    """
+
+    def post_loop(self, d_idx, d_us, d_vs, d_ws, d_walpha):
+        if d_walpha[d_idx] > 0.0:
+            d_us[d_idx] = 0.0
+            d_vs[d_idx] = 0.0
+            d_ws[d_idx] = 0.0
 
 
 class InterfaceDistance(Equation):

@@ -53,8 +53,9 @@ from mpsph.equations.shifting import InterfaceShiftVelocity
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.equations.wetting import (ContactAngleNormal, FreeSurfaceDistance,
                                      InterfaceDistance, WallColorExtrapolation,
-                                     WallColorSignedDistance, WallPressureColorWeighted,
-                                     WallPressureFreeSurface)
+                                     PressureForceWallFreeSurface, WallColorSignedDistance,
+                                     WallPressureColorWeighted, WallPressureFreeSurface,
+                                     WettingBandShiftOff)
 from mpsph.schemes import register_scheme
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
@@ -74,7 +75,7 @@ WALL_PROPS = ['theta', 'p', 'wij', 'uf', 'vf', 'wf', 'ug', 'vg', 'wg']
 # with a thermal model (the heated cavity)
 THERMAL_FLUID_PROPS = ['T', 'aT', 'Tn', 'kth', 'cp', 'qw']
 THERMAL_WALL_PROPS = ['T', 'Tw', 'kth', 'wnx', 'wny', 'wnz', 'wdist']
-WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww']      # fluids beside a wetting wall
+WETTING_PROPS = ['cwx', 'cwy', 'cwz', 'cwd', 'cww', 'walpha']      # fluids beside a wetting wall
 WETTING_WALL_PROPS = ['wnx', 'wny', 'wnz', 'wdepth']      # the wetting walls
 # ... and, with wall_color, a colour and a normal of their own
 WALL_COLOR_PROPS = (['color'] + INTERFACE_PROPS + WETTING_PROPS +
@@ -249,7 +250,11 @@ class ThetaWCSPHScheme(Scheme):
         that stays at its initial value however the fluid is compressed
         (measured on the gas-free sessile drop: every particle's pressure the
         same to round-off for 68 steps while the drop collapsed). The walls
-        keep their lattice Θ = 1/Δx^d.
+        keep their lattice Θ = 1/Δx^d. Beside a wetting wall, the wall's
+        pressure term lifts the liquid only where the wall's colour is
+        (:class:`mpsph.equations.wetting.PressureForceWallFreeSurface`) and the
+        shift stops in the wetting band
+        (:class:`mpsph.equations.wetting.WettingBandShiftOff`).
     pressure : str
         'theta' (the lecture's (p_a/Θ_a² + p_b/Θ_b²), default) or
         'density_weighted' (Adami et al. 2013's ρ-weighted inter-particle
@@ -855,7 +860,16 @@ class ThetaWCSPHScheme(Scheme):
                         dest=name, sources=[name], delta=self.delta, c0=ph.c0))
             pressure_cls = (PressureForceNumberDensity if self.pressure == 'theta'
                             else PressureForceDensityWeighted)
-            g3.append(pressure_cls(dest=name, sources=everything))
+            if free and color_walls:
+                # beside a free surface, the wetting walls' pressure lifts the liquid
+                # only where their colour is
+                g3 += [pressure_cls(dest=name, sources=[n for n in everything
+                                                        if n not in color_walls]),
+                       PressureForceWallFreeSurface(
+                           dest=name, sources=color_walls,
+                           density_weighted=self.pressure != 'theta')]
+            else:
+                g3.append(pressure_cls(dest=name, sources=everything))
             if ph.mu > 0:
                 g3.append(ViscousForceHarmonicMean(dest=name, sources=viscous))
                 if self.transpose_active():
@@ -893,6 +907,8 @@ class ThetaWCSPHScheme(Scheme):
                     dest=name, sources=everything, coefficient=self.shift,
                     volume=self.dx ** self.dim,
                     wdx=self.get_kernel().kernel([self.dx, 0.0, 0.0], self.dx, self.h)))
+                if free and color_walls:
+                    g3.append(WettingBandShiftOff(dest=name, sources=None))
             if th is not None:
                 g3 += th.force_equations(name, self.gravity)
                 continue

@@ -156,23 +156,24 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
 
 def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tmp_path):
     """The gas-free drop (``--no-gas``: the free surface's CSF with its surface detection,
-    the continuity density, the shift), R0/Δx = 10, to t = 20. Measured: 90° 93.4°
-    (spread 1.7°; height +1.3 %, base −3.2 %), 50° 53.0° (+1.7 %), each in 5 340 steps
-    of 158 particles (10 s, against 195 s for 1 250 with the gas): about 3° steeper than
-    θ_D, within 2 % of the cap's height. Spreading to 30° the drop thins to a film a few
-    particles thick and breaks up at t = 10.6, stopping with the blow-up message.
-    Asserted: what was measured (within 1.5° and 2 %, at rest; the stop at 30°), and
+    the continuity density, the shift off in the wetting band, the wall's pressure term
+    lifting the liquid only where its colour is), R0/Δx = 10, to t = 20. Measured: 90°
+    91.8° (spread 0.9°; height +0.4 %, base −1.9 %), 50° 52.5° (spread 0.2°; height
+    +1.8 %, base −3.1 %), each in 5 340 steps of 158 particles (16 s, against 195 s for
+    1 250 with the gas): 90° within both goals, 50° 2.5° steep. Spreading to 30° the
+    drop breaks up at t = 3.1, stopping with the blow-up message. Asserted: the goals at
+    90° (2°, 2 %), what was measured at 50° (within 1°; height within 2 %), at rest, and
     that a drop split in two is reported as broken up."""
     import json
     import subprocess
     import sys
-    for theta, expect in ((90, 93.4), (50, 53.0)):
+    for theta, expect, tol in ((90, 90.0, 2.0), (50, 52.5, 1.0)):
         res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', str(theta), '--no-gas'],
                          tmp_path / f'g{theta}')
         p, m = res['parameters'], res['metrics']
         assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 2.0
         assert res['particles'] == {'liquid': 158, 'substrate': 300 if theta == 90 else 372}
-        assert abs(m['theta_fit'] - expect) < 1.5, (theta, m['theta_fit'])
+        assert abs(m['theta_fit'] - expect) < tol, (theta, m['theta_fit'])
         assert res['errors']['height'] < 0.02, res['errors']
         assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
         assert m['pieces'] == 1 and m['largest_piece_share'] == 1.0
@@ -201,4 +202,4 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tm
     assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
     with open(tmp_path / 'g30' / 'history.json') as f:
         hist = json.load(f)
-    assert 'blew up' in hist['blew_up'] and 5.0 < hist['history'][-1]['t'] < 20.0
+    assert 'blew up' in hist['blew_up'] and 1.0 < hist['history'][-1]['t'] < 20.0

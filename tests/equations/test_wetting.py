@@ -115,6 +115,9 @@ def test_blend_follows_the_formula_and_leaves_the_bulk_alone(flip):
     m = alpha * nw + (1 - alpha) * raw[near]
     m /= np.linalg.norm(m, axis=1)[:, None]
     assert np.allclose(n[near], m, atol=1e-10)
+    # the blend is kept for WettingBandShiftOff: α where the normal was turned, else 0
+    assert np.allclose(pa.walpha[near], alpha[:, 0], atol=1e-12)
+    assert np.all(pa.walpha[far] == 0.0) and np.all(pa.walpha[~rel] == 0.0)
     # the correction turns the normal towards θ: closer to it than the 70° it started at
     ang = np.degrees(np.arccos(np.clip(-(n[near] @ wall_n), -1, 1)))
     raw_ang = np.degrees(np.arccos(np.clip(-(raw[near] @ wall_n), -1, 1)))
@@ -397,3 +400,59 @@ def test_free_surface_wall_pressure_is_the_liquid_s_where_its_colour_is():
     reached = w.wij > 0
     assert np.allclose(w.p[reached], 2.5 * w.color[reached], rtol=1e-12)
     assert np.all(w.p[w.x > dx] == 0.0) and np.allclose(w.p[reached & (w.x < -dx)], 2.5)
+
+
+@pytest.mark.parametrize('density_weighted', [True, False])
+def test_free_surface_wall_pressure_lifts_only_where_the_wall_colour_is(density_weighted):
+    """PressureForceWallFreeSurface over a plane wall whose left half has colour 1 and
+    right half colour 0, under a fluid of uniform but unequal pressures: over colour 1
+    it is the plain pressure term; over colour 0 its wall-normal part vanishes and its
+    tangential part is the plain term's."""
+    from mpsph.equations.momentum import (PressureForceDensityWeighted,
+                                          PressureForceNumberDensity)
+    from mpsph.equations.wetting import PressureForceWallFreeSurface
+    x, y, fluid, dx = wall_lattice()
+    pa = fluid_array('fluid', x[fluid], y[fluid], dx, rho=1.0)
+    rng = np.random.default_rng(3)
+    pa.p[:] = 1.0 + 0.3 * rng.random(pa.get_number_of_particles())
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    for prop in ('p', 'color'):
+        wall.add_property(prop)
+    wall.rho[:] = 1.2          # unequal densities: the density weighting matters
+    wall.p[:] = 0.7 + 0.2 * rng.random(wall.get_number_of_particles())
+    wall.color[:] = (wall.x < 0).astype(float)
+    plain_cls = PressureForceDensityWeighted if density_weighted else PressureForceNumberDensity
+    acc = {}
+    for key, eq in (('plain', plain_cls(dest='fluid', sources=['wall'])),
+                    ('free', PressureForceWallFreeSurface(
+                        dest='fluid', sources=['wall'], density_weighted=density_weighted))):
+        pa.au[:] = pa.av[:] = pa.aw[:] = 0.0
+        evaluate([pa, wall], [Group(equations=[eq], real=False)], WendlandQuintic(dim=2))
+        acc[key] = np.c_[pa.au, pa.av].copy()
+    near = pa.y < 2 * dx      # the first two rows: the wall well inside their support
+    reach = 2 * HDX * dx
+    liquid_side, empty_side = near & (pa.x < -reach), near & (pa.x > reach)
+    assert liquid_side.sum() > 20 and empty_side.sum() > 20
+    assert np.abs(acc['plain'][near, 1]).min() > 1.0     # the wall does push here
+    assert np.allclose(acc['free'][liquid_side], acc['plain'][liquid_side], atol=1e-12)
+    assert np.allclose(acc['free'][empty_side, 1], 0.0, atol=1e-12)
+    assert np.allclose(acc['free'][empty_side, 0], acc['plain'][empty_side, 0], atol=1e-12)
+    # between them, a part of the lift: less than the plain term's, of the same sign
+    mid = near & (np.abs(pa.x) < dx)
+    ratio = acc['free'][mid, 1] / acc['plain'][mid, 1]
+    assert np.all((ratio > 0.0) & (ratio < 1.0)), ratio
+
+
+def test_wetting_band_shift_off_stops_the_shift_only_in_the_band():
+    from mpsph.equations.wetting import WettingBandShiftOff
+    x = np.linspace(0, 1, 6)
+    pa = get_particle_array(name='fluid', x=x, y=0 * x, h=0.1, m=1.0, rho=1.0)
+    for prop in ('us', 'vs', 'ws', 'walpha'):
+        pa.add_property(prop)
+    pa.us[:], pa.vs[:], pa.ws[:] = 1.0, 2.0, 3.0
+    pa.walpha[:] = [0.0, 1e-9, 0.5, 1.0, 0.0, 0.0]
+    evaluate([pa], [Group(equations=[WettingBandShiftOff(dest='fluid', sources=None)],
+                          real=False)], WendlandQuintic(dim=2))
+    band = pa.walpha > 0
+    for v, value in ((pa.us, 1.0), (pa.vs, 2.0), (pa.ws, 3.0)):
+        assert np.all(v[band] == 0.0) and np.all(v[~band] == value)
