@@ -89,8 +89,8 @@ and the wall-normal part of its pressure term too
 band (:class:`mpsph.equations.wetting.WettingBandShiftOff`), no lid. It costs 1/20 of the
 run with the gas, and it is enough at 90°: 91.8° (height +0.4 %) at R0/Δx = 10, 90.2°
 (+0.04 %) at 20. Elsewhere the gas matters: the 50° drop stops 2.5° steep at R0/Δx = 10
-(height +1.8 %) and breaks up at t = 13.9 at 20, the 30° drop breaks up while spreading
-(t = 3.3) and the 150° drop, retracting, jumps off the wall (t = 1.5; docs/benchmarks,
+(height +1.8 %) and breaks up at t = 14.2 at 20, the 30° drop stops at 32.5° (+2.4 %),
+and the 150° drop, retracting, jumps off the wall (t = 1.5; docs/benchmarks,
 "Wetting"). The contour of the gas-free drop is the c = 0.5 level of
 the liquid's unnormalised colour with the substrate's. Defaults: R0 = 1, σ = 1,
 ρ_L = 1, μ_L from the Ohnesorge number Oh = μ_L/√(ρ_L σ R0) = 0.5 (about critically damped:

@@ -308,13 +308,22 @@ class CurvatureRenormalized(Equation):
     ----------
     dim : int
         Number of space dimensions (2 or 3).
+    min_moment : float
+        κ_a = 0 where the tangential moment tr M − n̂·M n̂ is not above it (default
+        1e-6: only where it vanishes). The free surface's is 0.1 (the scheme's
+        ``FREE_SURFACE_MIN_MOMENT``): measured on the gas-free sessile drop, the
+        band's particles have 0.18–0.6, including the contact line's, but in the
+        thin film of the 30° drop beside the wall a bulk particle that the surface
+        detection flagged had 0.007–0.1 and κ down to −16 (R0/Δx = 10); the drop
+        broke up at t = 3.3, and with the floor it holds to t = 40 (32.5°).
 
     Properties: ``d_kappa``, ``d_kden``, ``d_knn``, ``d_nflag``, ``s_nflag``,
     ``d_nhx, d_nhy, d_nhz``, ``s_nhx, s_nhy, s_nhz``, ``s_m``, ``s_rho``.
     """
 
-    def __init__(self, dest, sources, dim=2):
+    def __init__(self, dest, sources, dim=2, min_moment=1e-6):
         self.dim = dim
+        self.min_moment = min_moment
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_kappa, d_kden, d_knn):
@@ -341,7 +350,7 @@ class CurvatureRenormalized(Equation):
 
     def post_loop(self, d_idx, d_kappa, d_kden, d_knn):
         mtt = d_kden[d_idx] - d_knn[d_idx]
-        if mtt > 1e-6:
+        if mtt > self.min_moment:
             d_kappa[d_idx] = -(self.dim - 1.0) * d_kappa[d_idx] / mtt
         else:
             d_kappa[d_idx] = 0.0

@@ -63,6 +63,9 @@ from mpsph.validate import (ParameterError, check_choice, check_non_negative,
 KERNELS = ('WendlandQuintic', 'QuinticSpline', 'CubicSpline', 'Gaussian')
 DENSITY_FORMS = ('summation', 'continuity', 'mass')
 PRESSURE_FORMS = ('theta', 'density_weighted')
+# the smallest tangential moment of a free surface's curvature sum
+# (CurvatureRenormalized's min_moment; measured on the gas-free 30° sessile drop)
+FREE_SURFACE_MIN_MOMENT = 0.1
 
 FLUID_PROPS = [
     'theta', 'p', 'mu', 'color', 'arho', 'rhon', 'x0', 'y0', 'z0', 'u0', 'v0',
@@ -838,6 +841,8 @@ class ThetaWCSPHScheme(Scheme):
                 real=False, name='wall_temperature'))
 
         smooth = bool(st) and self.curvature_smoothing
+        # a free surface's κ only where the band's tangential moment is not tiny
+        min_moment = FREE_SURFACE_MIN_MOMENT if free else 1e-6
         if smooth:
             # 2b. the curvature in a pass of its own: the smoothing in the force
             # pass needs the neighbours' finished κ. Real particles only: a periodic
@@ -845,7 +850,8 @@ class ThetaWCSPHScheme(Scheme):
             # (a ghost's own sum would lack the n̂ beyond the ghost layer)
             groups.append(Group(equations=[
                 CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
-                                      dim=self.dim) for name in st_phases],
+                                      dim=self.dim, min_moment=min_moment)
+                for name in st_phases],
                 name='curvature'))
 
         # 3. forces (and continuity)
@@ -885,7 +891,7 @@ class ThetaWCSPHScheme(Scheme):
                 else:
                     g3.append(CurvatureRenormalized(dest=name,
                                                     sources=st_phases + color_walls,
-                                                    dim=self.dim))
+                                                    dim=self.dim, min_moment=min_moment))
                 g3.append(InterfaceLength(dest=name, sources=None))
                 if color_walls and self.wall_color_model == 'distance':
                     # for the next evaluation's wall colour, from the final n̂

@@ -154,16 +154,17 @@ def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
     assert res['errors']['height'] < 0.02, res['errors']
 
 
-def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tmp_path):
+def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_jumps_off_at_150(tmp_path):
     """The gas-free drop (``--no-gas``: the free surface's CSF with its surface detection,
     the continuity density, the shift off in the wetting band, the wall's pressure term
-    lifting the liquid only where its colour is), R0/Δx = 10, to t = 20. Measured: 90°
-    91.8° (spread 0.9°; height +0.4 %, base −1.9 %), 50° 52.5° (spread 0.2°; height
-    +1.8 %, base −3.1 %), each in 5 340 steps of 158 particles (16 s, against 195 s for
-    1 250 with the gas): 90° within both goals, 50° 2.5° steep. Spreading to 30° the
-    drop breaks up at t = 3.1, stopping with the blow-up message. Asserted: the goals at
-    90° (2°, 2 %), what was measured at 50° (within 1°; height within 2 %), at rest, and
-    that a drop split in two is reported as broken up."""
+    lifting the liquid only where its colour is, no κ where the band's tangential moment
+    is below 0.1), R0/Δx = 10, to t = 20. Measured: 90° 91.8° (spread 0.9°; height
+    +0.4 %, base −1.9 %), 50° 52.5° (spread 0.2°; height +1.8 %, base −3.1 %), each in
+    5 340 steps of 158 particles (16 s, against 195 s for 1 250 with the gas): 90° within
+    both goals, 50° 2.5° steep. Retracting to 150° the drop jumps off the wall at
+    t = 1.5, stopping with the blow-up message. Asserted: the goals at 90° (2°, 2 %), what
+    was measured at 50° (within 1°; height within 2 %), at rest, that a drop split in two
+    is reported as broken up, and the stop at 150°."""
     import json
     import subprocess
     import sys
@@ -197,9 +198,9 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_breaks_up_at_30(tm
     with open(out / 'results.json') as f:
         assert 'broke up' in json.load(f)['metrics']['failure']
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'sessile_drop', '--nx', '10',
-           '--theta', '30', '--no-gas', '-d', str(tmp_path / 'g30'), '-q']
+           '--theta', '150', '--no-gas', '-d', str(tmp_path / 'g150'), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
-    with open(tmp_path / 'g30' / 'history.json') as f:
+    with open(tmp_path / 'g150' / 'history.json') as f:
         hist = json.load(f)
-    assert 'blew up' in hist['blew_up'] and 1.0 < hist['history'][-1]['t'] < 20.0
+    assert 'blew up' in hist['blew_up'] and 0.5 < hist['history'][-1]['t'] < 20.0

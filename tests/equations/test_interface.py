@@ -214,12 +214,13 @@ def test_normal_smoothing_keeps_a_flat_interface_s_normal():
 
 # -- a free surface (no second phase) ----------------------------------------------
 
-def free_surface_groups(name, dx, smoothing=False, detection=True):
+def free_surface_groups(name, dx, smoothing=False, detection=True, min_moment=1e-6):
     grad = ColorGradientFreeSurface(dest=name, sources=[name], volume=dx * dx)
     unit = UnitNormalThreshold(dest=name, sources=None, epsilon=EPS,
                                support_cut=0.94 * 2 if detection else None)
     g = [Group(equations=[grad, unit], real=False),
-         Group(equations=[CurvatureRenormalized(dest=name, sources=[name], dim=2)],
+         Group(equations=[CurvatureRenormalized(dest=name, sources=[name], dim=2,
+                                                min_moment=min_moment)],
                real=False)]
     if smoothing:
         g.append(Group(equations=[CurvatureSmoothing(dest=name, sources=[name])],
@@ -312,3 +313,27 @@ def test_free_surface_detection_leaves_a_disordered_bulk_alone(seed):
     assert np.sum(pa.nflag[c]) == 2 * np.sum(c & (pa.y > 0.5 - dx))
     S = np.sum((pa.nmag * pa.nflag * pa.m / pa.rho)[c]) / 0.8
     assert abs(S - 0.5) < 0.005, S
+
+
+@pytest.mark.parametrize('R_over_dx', [10, 20])
+def test_free_surface_curvature_floor_leaves_the_band_alone(R_over_dx):
+    """CurvatureRenormalized(min_moment): κ = 0 where the tangential moment is not above
+    it, the same κ elsewhere. On the free disc every particle of the surface's two rows
+    has a moment above the free surface's floor (0.1), so their κ is unchanged."""
+    from mpsph.schemes.wcsph import FREE_SURFACE_MIN_MOMENT
+    R = 0.25
+    dx = R / R_over_dx
+    x, y = rings(R, dx)
+    out = {}
+    for floor in (1e-6, FREE_SURFACE_MIN_MOMENT):
+        pa = free_array('d', x, y, dx)
+        evaluate([pa], free_surface_groups('d', dx, min_moment=floor), KERNEL)
+        out[floor] = pa
+    a, b = out[1e-6], out[FREE_SURFACE_MIN_MOMENT]
+    mtt = a.kden - a.knn
+    rel = a.nflag > 0
+    low = rel & (mtt <= FREE_SURFACE_MIN_MOMENT)
+    assert np.all(b.kappa[low] == 0.0)
+    assert np.array_equal(b.kappa[~low], a.kappa[~low])
+    surf = rel & (np.hypot(a.x, a.y) > R - 2 * dx)
+    assert surf.sum() > 2 * np.pi * R / dx and np.all(mtt[surf] > FREE_SURFACE_MIN_MOMENT)
