@@ -86,17 +86,23 @@ class ContactAngleNormal(Equation):
         distance, so α reaches 0 where the wall leaves the support. Measured on
         the sessile drop (``docs/benchmarks``): a narrower δ helps at 50° and 90°
         and hurts at 30°.
+    first : bool
+        Whether this is the array's first (or only) correction, which resets
+        ``walpha`` (default True).
 
     The blend α_a is kept in ``walpha`` (0 where the normal was left alone), for
-    :class:`WettingBandShiftOff`.
+    :class:`WettingBandShiftOff`. A particle array beside walls of several angles takes
+    one correction per angle, each in a group of its own: the first sets ``walpha``,
+    the later ones (``first=False``) keep the largest α.
 
     Properties: ``d_nhx, d_nhy, d_nhz``, ``d_nflag``, ``d_cwx, d_cwy, d_cwz``,
     ``d_cwd``, ``d_cww``, ``d_walpha``, ``s_wnx, s_wny, s_wnz``, ``s_wdepth``.
     """
 
-    def __init__(self, dest, sources, theta, width):
+    def __init__(self, dest, sources, theta, width, first=True):
         self.theta = theta
         self.width = width
+        self.first = 1.0 if first else 0.0
         self.cos_t = cos(theta * pi / 180.0)
         self.sin_t = sin(theta * pi / 180.0)
         # π/δ as an attribute: a bare ``pi`` would be an undeclared variable in the
@@ -143,10 +149,12 @@ class ContactAngleNormal(Equation):
         d = d_cwd[d_idx]
         if d < 0.0:
             d = 0.0
-        d_walpha[d_idx] = 0.0
+        if self.first > 0.5:
+            d_walpha[d_idx] = 0.0
         if d_nflag[d_idx] > 0.5 and d < self.width and wn > 1e-12 and tm > 1e-6:
             alpha = 0.5 * (1.0 + cos(self.k_blend * d))
-            d_walpha[d_idx] = alpha
+            if alpha > d_walpha[d_idx]:
+                d_walpha[d_idx] = alpha
             mx = (alpha * (tx / tm * self.sin_t - px * self.cos_t) +
                   (1.0 - alpha) * d_nhx[d_idx])
             my = (alpha * (ty / tm * self.sin_t - py * self.cos_t) +

@@ -814,7 +814,7 @@ class ThetaWCSPHScheme(Scheme):
                       else sorted(set(self.contact_angle.values())))
             for k, theta in enumerate(thetas):
                 eq = ContactAngleNormal(dest=name, sources=same_angle(theta), theta=theta,
-                                        width=width)
+                                        width=width, first=k == 0)
                 (later.setdefault(k + 1, []) if k else turn).append(eq)
         if self.normal_smoothing:
             groups.append(Group(equations=g1, real=False, name='density_normal'))

@@ -126,6 +126,34 @@ def test_blend_follows_the_formula_and_leaves_the_bulk_alone(flip):
     assert np.array_equal(n[~rel], raw[~rel])
 
 
+@pytest.mark.parametrize('first', [True, False])
+def test_a_second_angle_keeps_the_first_angles_blend(first):
+    # a particle array beside walls of two angles takes one correction per angle, in
+    # groups of their own; the second wall here is far from every fluid particle, so
+    # its correction turns nothing: with first=False the first angle's α stays in
+    # walpha (for WettingBandShiftOff), with first=True it is reset (the array's
+    # first correction)
+    pa, raw, g, dx, width, _ = inclined_film(70.0, theta=50.0)
+    single = pa.walpha.copy()
+    assert np.sum(single > 0) >= 6
+    x, y, fluid, _ = wall_lattice()          # the film's lattice and wall
+    wall = wall_array(x[~fluid], y[~fluid], 0 * x[~fluid], dx)
+    far = wall_array(x[~fluid], y[~fluid] - 10.0, 0 * x[~fluid], dx)
+    far.set_name('far')
+    groups = [Group(equations=[
+                  ColorGradientNumberDensity(dest='fluid', sources=['fluid'], dim=2),
+                  UnitNormalThreshold(dest='fluid', sources=None, epsilon=0.02),
+                  ContactAngleNormal(dest='fluid', sources=['wall'], theta=50.0, width=width)],
+                  real=False),
+              Group(equations=[ContactAngleNormal(dest='fluid', sources=['far'], theta=120.0,
+                                                  width=width, first=first)], real=False)]
+    evaluate([pa, wall, far], groups, WendlandQuintic(dim=2))
+    if first:
+        assert np.all(pa.walpha == 0.0)
+    else:
+        assert np.array_equal(pa.walpha, single)
+
+
 def test_mirror_images_get_mirror_normals():
     # a symmetric pair of contact lines (a liquid strip |x| < a): the corrected
     # normals are mirror images about x = 0

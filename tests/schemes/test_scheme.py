@@ -121,3 +121,17 @@ def test_isph_assembles_only_what_the_scene_needs():
 def test_isph_rejects_bad_parameters(kw, name):
     with pytest.raises(ParameterError, match=name):
         ISPHProjectionScheme(dx=0.01, **kw)
+
+
+def test_only_an_arrays_first_contact_angle_resets_its_blend():
+    # walls of two angles: the fluid's second correction (a group of its own) keeps
+    # the first one's α (ContactAngleNormal.first)
+    s = ThetaWCSPHScheme(two(), walls=['w1', 'w2'], dx=0.01, sigma={('a', 'b'): 1.0},
+                         contact_angle={'w1': 30.0, 'w2': 120.0})
+    first = {}
+    for g in s.get_equations():
+        for e in g.equations:
+            if type(e).__name__ == 'ContactAngleNormal' and e.dest in ('a', 'b'):
+                first.setdefault(e.dest, []).append((g.name, e.theta, e.first))
+    assert first == {p: [('density_normal', 30.0, 1.0), ('normal_angle_2', 120.0, 0.0)]
+                     for p in ('a', 'b')}
