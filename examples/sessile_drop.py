@@ -193,7 +193,10 @@ class SessileDrop(MpsphCase):
         group.add_argument('--gas', action=argparse.BooleanOptionalAction, default=True,
                            help='Resolve the gas (default); --no-gas: the liquid alone, '
                                 'with the free surface\'s CSF and the continuity density '
-                                '(no lid).')
+                                '(no lid); measured: it meets the goals at 90°, stops 2.5° '
+                                'steep at 30° and 50°, and a fast-receding contact line (150° from the half-disc) and '
+                                '50° at nx 20 break up without the gas (docs/benchmarks, '
+                                '"Wetting").')
 
     def consume_case_options(self):
         o = self.options
