@@ -842,7 +842,7 @@ class ThetaWCSPHScheme(Scheme):
 
         smooth = bool(st) and self.curvature_smoothing
         # a free surface's κ only where the band's tangential moment is not tiny
-        min_moment = FREE_SURFACE_MIN_MOMENT if free else 1e-6
+        curv_kw = dict(min_moment=FREE_SURFACE_MIN_MOMENT) if free else {}
         if smooth:
             # 2b. the curvature in a pass of its own: the smoothing in the force
             # pass needs the neighbours' finished κ. Real particles only: a periodic
@@ -850,7 +850,7 @@ class ThetaWCSPHScheme(Scheme):
             # (a ghost's own sum would lack the n̂ beyond the ghost layer)
             groups.append(Group(equations=[
                 CurvatureRenormalized(dest=name, sources=st_phases + color_walls,
-                                      dim=self.dim, min_moment=min_moment)
+                                      dim=self.dim, **curv_kw)
                 for name in st_phases],
                 name='curvature'))
 
@@ -891,7 +891,7 @@ class ThetaWCSPHScheme(Scheme):
                 else:
                     g3.append(CurvatureRenormalized(dest=name,
                                                     sources=st_phases + color_walls,
-                                                    dim=self.dim, min_moment=min_moment))
+                                                    dim=self.dim, **curv_kw))
                 g3.append(InterfaceLength(dest=name, sources=None))
                 if color_walls and self.wall_color_model == 'distance':
                     # for the next evaluation's wall colour, from the final n̂
