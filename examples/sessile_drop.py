@@ -194,9 +194,9 @@ class SessileDrop(MpsphCase):
                            help='Resolve the gas (default); --no-gas: the liquid alone, '
                                 'with the free surface\'s CSF and the continuity density '
                                 '(no lid); measured: it meets the goals at 90°, stops 2.5° '
-                                'steep at 30° and 50°, and a fast-receding contact line (150° from the half-disc) and '
-                                '50° at nx 20 break up without the gas (docs/benchmarks, '
-                                '"Wetting").')
+                                'steep at 30° and 50°, and a fast-receding contact line '
+                                '(150° from the half-disc) and 50° at nx 20 break up '
+                                'without the gas (docs/benchmarks, "Wetting").')
 
     def consume_case_options(self):
         o = self.options

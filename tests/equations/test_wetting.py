@@ -133,7 +133,7 @@ def test_a_second_angle_keeps_the_first_angles_blend(first):
     # its correction turns nothing: with first=False the first angle's α stays in
     # walpha (for WettingBandShiftOff), with first=True it is reset (the array's
     # first correction)
-    pa, raw, g, dx, width, _ = inclined_film(70.0, theta=50.0)
+    pa, _, _, dx, width, _ = inclined_film(70.0, theta=50.0)
     single = pa.walpha.copy()
     assert np.sum(single > 0) >= 6
     x, y, fluid, _ = wall_lattice()          # the film's lattice and wall
