@@ -209,10 +209,12 @@ class LidDrivenCavity(MpsphCase):
         pa = last['arrays']['fluid']
         pa = pa.extract_particles(np.flatnonzero(pa.tag == 0))
         from pysph.tools.interpolator import Interpolator
+        from mpsph.schemes.groups import groups_numbered_afresh
         yy = np.linspace(0, L, 101)
         line = np.full_like(yy, 0.5 * L)
-        ip = Interpolator([pa], x=np.r_[line, yy], y=np.r_[yy, line],
-                          method='order1')
+        with groups_numbered_afresh():
+            ip = Interpolator([pa], x=np.r_[line, yy], y=np.r_[yy, line],
+                              method='order1')
         ui = ip.interpolate('u')[:yy.size]
         vi = ip.interpolate('v')[yy.size:]
         metrics = {'u_min_centre': float(ui.min() / U), 'v_max_centre': float(vi.max() / U),

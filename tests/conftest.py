@@ -7,10 +7,44 @@ from mpsph.cli import examples_package
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
+# the case runs of the tests are OpenMP builds on one thread each (tests.helpers.on_openmp):
+# pytest-xdist already gives every core a worker
+os.environ['OMP_NUM_THREADS'] = '1'
+
 # ``import mpsph.examples.X`` in any test, in any order (each pytest-xdist worker is a
 # fresh interpreter): from the checkout, mpsph/ has no examples subpackage until
 # mpsph.cli registers the top-level examples/ under that name
 examples_package()
+
+
+
+
+def _compile_in_process_code_unoptimised():
+    """The code PySPH generates inside the test process (an equation set on a few
+    particles through ``SPHEvaluator``, a small Application) is compiled with ``-O0``
+    after compyle's ``-O3``: the tests check what it computes, not how fast, and gcc
+    takes a third of the time (9 s against 21 s with Cython for a typical set). The
+    case runs are separate processes and keep ``-O3``. x86-64 arithmetic is IEEE at
+    every level without ``-ffast-math``, so the results are the same."""
+    from compyle.ext_module import ExtModule
+    optimised = ExtModule._get_extra_args
+
+    def extra_args(self):
+        compile_args, link_args = optimised(self)
+        return compile_args + ['-O0'], link_args
+    ExtModule._get_extra_args = extra_args
+
+
+_compile_in_process_code_unoptimised()
+
+TIERS = ('smoke', 'coarse', 'slow')
+
+
+def pytest_collection_modifyitems(config, items):
+    """A test without a tier marker is a unit test: ``pytest -m unit``."""
+    for item in items:
+        if not {m.name for m in item.iter_markers()} & set(TIERS):
+            item.add_marker(pytest.mark.unit)
 
 
 def opencl_available():

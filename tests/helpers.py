@@ -4,6 +4,7 @@ from pysph.base.nnps import DomainManager
 from pysph.base.utils import get_particle_array
 from pysph.tools.sph_evaluator import SPHEvaluator
 
+from mpsph.schemes.groups import name_groups
 from mpsph.schemes.wcsph import FLUID_PROPS, INTERFACE_PROPS
 
 
@@ -67,6 +68,8 @@ def fluid_array(name, x, y, dx, hdx=1.5, rho=1.0, color=None, z=None, dim=2):
 
 
 def evaluate(arrays, groups, kernel, dim=2, domain=None):
+    # named by their place: the code compiled once per equation set, not per call
+    name_groups(groups, 'test')
     ev = SPHEvaluator(arrays, groups, dim=dim, kernel=kernel, domain_manager=domain)
     ev.evaluate()
     return ev
@@ -77,12 +80,25 @@ def periodic(L):
                          periodic_in_y=True)
 
 
+BACKENDS = ('--openmp', '--opencl', '--cuda')
+
+
+def on_openmp(args):
+    """``args`` with ``--openmp`` unless they name a backend: every case run of the tests
+    compiles for OpenMP (one thread, ``OMP_NUM_THREADS=1`` from conftest: the same
+    fields as the serial Cython run, bit for bit), so that each equation set compiles
+    once for the smoke runs, the coarse validation and the parity checks together."""
+    args = list(args)
+    return args if any(b in args for b in BACKENDS) else args + ['--openmp']
+
+
 def run_cli(case, args, out):
-    """Run ``mpsph run case args`` in a fresh interpreter; return (results, history)."""
+    """Run ``mpsph run case args`` (on OpenMP unless ``args`` name a backend) in a fresh
+    interpreter; return (results, history)."""
     import json
     import os
     from mpsph.cli import run_in_subprocess
-    results, proc = run_in_subprocess(case, args, out)
+    results, proc = run_in_subprocess(case, on_openmp(args), out)
     if results is None:
         raise AssertionError(f"{' '.join(proc.args)} failed:\n{proc.stdout[-3000:]}\n"
                              f"{proc.stderr[-3000:]}")

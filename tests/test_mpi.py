@@ -27,7 +27,7 @@ def _have_parallel():
     return True
 
 
-pytestmark = [pytest.mark.mpi,
+pytestmark = [pytest.mark.mpi, pytest.mark.smoke,
               pytest.mark.skipif(not _have_parallel(),
                                  reason='no MPI-enabled PySPH (run .ci/install_mpi)')]
 

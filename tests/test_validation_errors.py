@@ -1,4 +1,4 @@
-"""Bad input fails before code generation with the parameter's name and range (tier: errors)."""
+"""Bad input fails before code generation with the parameter's name and range."""
 import pytest
 
 from mpsph.cli import load_case

@@ -18,8 +18,9 @@ def grid_field(arrays, prop, xlim, ylim, n, periodic=False, method='shepard'):
     Returns ``(X, Y, F)``.
 
     The PySPH Interpolator of a grid is kept and given the new arrays on later
-    calls (``update_particle_arrays``): a new Interpolator compiles its code again
-    (its groups get new names), ~20 s per output file of a time series.
+    calls (``update_particle_arrays``): a new one would compile its code again if its
+    groups got new names (:func:`mpsph.schemes.groups.groups_numbered_afresh`), ~20 s
+    per output file of a time series.
     """
     from compyle.config import get_config
     cfg = get_config()
@@ -48,6 +49,7 @@ def grid_field(arrays, prop, xlim, ylim, n, periodic=False, method='shepard'):
 def _make_sampler(arrays, xlim, ylim, nx, ny, periodic, method):
     from pysph.base.nnps import DomainManager
     from pysph.tools.interpolator import Interpolator
+    from mpsph.schemes.groups import groups_numbered_afresh
     dx = (xlim[1] - xlim[0]) / nx
     dy = (ylim[1] - ylim[0]) / ny
     X, Y = np.meshgrid(np.linspace(xlim[0] + dx / 2, xlim[1] - dx / 2, nx),
@@ -56,7 +58,8 @@ def _make_sampler(arrays, xlim, ylim, nx, ny, periodic, method):
     if any(periodic):
         dm = DomainManager(xmin=xlim[0], xmax=xlim[1], ymin=ylim[0], ymax=ylim[1],
                            periodic_in_x=bool(periodic[0]), periodic_in_y=bool(periodic[1]))
-    return X, Y, Interpolator(arrays, x=X, y=Y, domain_manager=dm, method=method)
+    with groups_numbered_afresh():
+        return X, Y, Interpolator(arrays, x=X, y=Y, domain_manager=dm, method=method)
 
 
 def real_particles(pa, props):

@@ -49,6 +49,7 @@ from mpsph.equations.momentum import (
     BodyAcceleration, ViscousForceHarmonicMean, ViscousForceWallNoSlip)
 from mpsph.equations.walls import WallExtrapolationAdami
 from mpsph.schemes import register_scheme
+from mpsph.schemes.groups import name_groups
 from mpsph.schemes.wcsph import KERNELS
 from mpsph.validate import (ParameterError, check_choice, check_non_negative,
                             check_positive, check_range)
@@ -478,7 +479,7 @@ class ISPHProjectionScheme(Scheme):
             dens.append(Group(equations=self.shift_equations()))
         if dens:
             stages.append(dens)
-        return MultiStageEquations(stages)
+        return name_groups(MultiStageEquations(stages), 'isph')
 
     def shift_equations(self):
         """The shift (fluid and wall sources) and the Taylor correction (fluid)."""

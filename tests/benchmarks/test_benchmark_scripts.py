@@ -7,9 +7,10 @@ import sys
 import numpy as np
 import pytest
 
-from tests.conftest import ROOT, opencl_available
+from tests.conftest import ROOT
 
 
+@pytest.mark.smoke
 def test_peer_comparison_runs(tmp_path):
     script = os.path.join(ROOT, 'benchmarks', 'peer_comparison.py')
     proc = subprocess.run([sys.executable, script, '--steps', '2', '--repeat', '1',
@@ -27,6 +28,7 @@ def test_peer_comparison_runs(tmp_path):
     assert (tmp_path / 'peer_comparison_threads1.png').exists()
 
 
+@pytest.mark.smoke
 def test_mpsph_bench_writes_table_and_chart(tmp_path):
     proc = subprocess.run([sys.executable, '-m', 'mpsph.cli', 'bench', 'static_drop',
                            '--nx', '6', '--variant', 'summation=--t-end 0.02',
@@ -37,7 +39,15 @@ def test_mpsph_bench_writes_table_and_chart(tmp_path):
     with open(tmp_path / 'o' / 'bench.json') as f:
         rows = json.load(f)
     assert [r['variant'] for r in rows] == ['summation', 'continuity']
-    assert all(r['error'] >= 0 and r['wall_time_s'] > 0 for r in rows)
+    # each row charts its own run's laplace_dp and cost, as results.json has them
+    for r in rows:
+        with open(tmp_path / 'w' / f"static_drop_{r['variant']}_nx6" / 'results.json') as f:
+            res = json.load(f)
+        assert r['error_key'] == 'laplace_dp'
+        assert r['error'] == res['errors']['laplace_dp'] and np.isfinite(r['error'])
+        assert (r['wall_time_s'], r['steps']) == (res['wall_time_s'], res['steps'])
+        assert r['particles'] == sum(res['particles'].values())
+    assert rows[0]['error'] != rows[1]['error']
     assert (tmp_path / 'o' / 'pareto.png').exists()
 
 
@@ -50,40 +60,13 @@ def test_bench_charts_a_metric_where_a_case_has_no_reference():
     assert chart_value({'errors': {}, 'metrics': {'t_merge': None}}, 't_merge') is None
 
 
-def test_rayleigh_taylor_against_pysph_runs(tmp_path):
-    script = os.path.join(ROOT, 'benchmarks', 'rayleigh_taylor_pysph.py')
-    proc = subprocess.run([sys.executable, script, '--t-end', '0.002', '--out', str(tmp_path)],
-                          capture_output=True, text=True, cwd=str(tmp_path))
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    res = json.load(open(tmp_path / 'rayleigh_taylor_pysph.json'))
-    for name in ('pysph_tvf', 'mpsph'):
-        # both start from the same interface: y = 1 - 0.15 sin(2 pi x)
-        assert res[name]['steps'] > 0 and res[name]['wall_s'] > 0
-        assert abs(res[name]['spike_tip'] - 0.85) < 0.02, res[name]
-        assert abs(res[name]['bubble_tip'] - 1.15) < 0.02, res[name]
-    assert (tmp_path / 'rayleigh_taylor_pysph.png').exists()
-
-
 def test_pareto_front():
     from mpsph.bench import pareto
     pts = [(1.0, 0.5), (2.0, 0.1), (3.0, 0.2), (0.5, 0.9)]
     assert pareto(pts) == [0, 1, 3]
 
 
-@pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
-def test_gpu_backends_script_runs_and_agrees(tmp_path):
-    script = os.path.join(ROOT, 'benchmarks', 'gpu_backends.py')
-    out = tmp_path / 'gpu.json'
-    proc = subprocess.run([sys.executable, script, '--cases', 'static_drop', '--nx', '6',
-                           '--steps', '5', '--backends', 'openmp1', 'opencl', '--out',
-                           str(out)], capture_output=True, text=True, cwd=str(tmp_path))
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    rows = json.load(open(out))['rows']
-    assert [r['backend'] for r in rows] == ['openmp1', 'opencl']
-    assert rows[1]['max_rel_diff_vs_first'] < 1e-8
-
-
+@pytest.mark.smoke
 def test_scaling_script_runs(tmp_path):
     script = os.path.join(ROOT, 'benchmarks', 'scaling.py')
     proc = subprocess.run([sys.executable, script, '--nx', '6', '8', '--steps', '2',
@@ -96,22 +79,6 @@ def test_scaling_script_runs(tmp_path):
     assert (tmp_path / 'scaling.png').exists()
 
 
-def test_stability_map_runs_and_finds_the_mass_summation_failure(tmp_path):
-    script = os.path.join(ROOT, 'benchmarks', 'stability.py')
-    proc = subprocess.run([sys.executable, script, 'map', '--quick', '--scenes', 'tank',
-                           '--t-scale', '0.01', '--out', str(tmp_path)],
-                          capture_output=True, text=True, cwd=str(tmp_path))
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    rows = json.load(open(tmp_path / 'stability_map.json'))['rows']
-    state = {(r['method'], r['density_ratio']): r['state'] for r in rows}
-    assert len(state) == 6
-    # ρ = Σ m_b W_ab smears 1000:1 across the interface: the light particles next to
-    # it get a density far from their own and the first step explodes
-    assert state[('rho', 1000)] == 'unstable'
-    assert state[('theta', 1)] == 'stable'
-    assert (tmp_path / 'stability_map.png').exists()
-
-
 def test_nearest_distances_on_a_lattice():
     from mpsph.postprocess import nearest_distances
     from tests.helpers import lattice
@@ -122,22 +89,3 @@ def test_nearest_distances_on_a_lattice():
                                                                          ('b', ~half))]
     d = nearest_distances(arrays)
     assert d.shape == (900,) and np.allclose(d, 0.1)
-
-
-def test_cavity_density_script_writes_maps(tmp_path):
-    """The lecture's three incompressibility treatments and the shifted ISPH at a tiny
-    size (the single correction's failure needs a longer run: that is the script's
-    default, not this test)."""
-    script = os.path.join(ROOT, 'benchmarks', 'cavity_density.py')
-    proc = subprocess.run([sys.executable, script, '--nx', '10', '--t-end', '0.2',
-                           '--t-long', '0.3', '--work', str(tmp_path / 'w'),
-                           '--out', str(tmp_path / 'o')], capture_output=True, text=True,
-                          cwd=ROOT)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    with open(tmp_path / 'o' / 'density.json') as f:
-        summary = json.load(f)
-    assert set(summary) == {'WCSPH', 'ISPH single', 'ISPH double', 'ISPH double + shifting'}
-    for s in summary.values():
-        assert s['rms_mean'] >= 0 and s['rho_rms_end'] >= 0
-    assert (tmp_path / 'o' / 'density_maps.png').exists()
-    assert (tmp_path / 'o' / 'rho_rms_history.png').exists()

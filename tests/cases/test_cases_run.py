@@ -1,4 +1,4 @@
-"""Every case runs a few steps on every CPU backend and writes results.json (tier c)."""
+"""Every case runs a few steps on every CPU backend and writes results.json."""
 import os
 
 import numpy as np
@@ -6,7 +6,9 @@ import pytest
 
 from mpsph.cli import case_modules, load_case
 from tests.conftest import opencl_available
-from tests.helpers import run_cli
+from tests.helpers import on_openmp, run_cli
+
+pytestmark = pytest.mark.smoke
 
 SMALL = {'static_drop': ['--nx', '6'], 'squircle': ['--nx', '8'],
          'layered_poiseuille': ['--nx', '8'], 'hydrostatic_tank': ['--nx', '8'],
@@ -41,18 +43,16 @@ def test_case_runs_on_openmp(name, tmp_path):
 
 
 # scheme variants that select other equation classes, so they compile on OpenCL too
-VARIANTS = [('static_drop', ['--density', 'continuity']),
-            ('static_drop', ['--curvature-smoothing']),
+# (options that change only the scene, such as rayleigh_taylor --linear, add nothing)
+VARIANTS = [('static_drop', ['--density', 'continuity', '--curvature-smoothing']),
             ('hydrostatic_tank', ['--pressure-form', 'density_weighted']),
             ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
             ('heated_cavity', ['--ga', '0.2']), ('heated_cavity', ['--scheme', 'wcsph']),
-            ('rayleigh_taylor', ['--linear']),
             ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip']),
             ('sessile_drop', ['--no-gas'])]
 
 
-@pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--walls', 'ghost', '--correction',
-                                                          'single'], ['--scheme', 'wcsph']])
+@pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--scheme', 'wcsph']])
 def test_cavity_variants_run_on_openmp(extra, tmp_path):
     res, out = run_small('cavity', tmp_path, ['--openmp'] + extra)
     assert res['steps'] == 5 and all(np.isfinite(v) for v in res['errors'].values())
@@ -65,7 +65,7 @@ def test_cavity_ghost_walls_refuse_gpu_and_wcsph(tmp_path):
     import sys
     for extra, words in ((['--opencl'], 'CPU backend'), (['--scheme', 'wcsph'], 'isph only')):
         cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'cavity', '--nx', '10', '--walls',
-               'ghost', '--max-steps', '1', '-d', str(tmp_path), '-q'] + extra
+               'ghost', '--max-steps', '1', '-d', str(tmp_path), '-q'] + on_openmp(extra)
         proc = subprocess.run(cmd, capture_output=True, text=True)
         assert proc.returncode != 0 and words in proc.stderr, proc.stderr[-1500:]
 
@@ -85,20 +85,26 @@ def real_sorted(pa):
     return {p: getattr(pa, p)[real][order] for p in ('x', 'y', 'u', 'v', 'p', 'rho')}
 
 
+PARITY = [('static_drop', ['--nx', '6', '--max-steps', '50'], ('drop', 'matrix')),
+          ('cavity', ['--nx', '10', '--max-steps', '20'], ('fluid',)),
+          ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
+          ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas'))]
+
+
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
-@pytest.mark.parametrize('case, args, names', [
-    ('static_drop', ['--nx', '6', '--max-steps', '50'], ('drop', 'matrix')),
-    ('static_drop', ['--nx', '6', '--max-steps', '50', '--curvature-smoothing'],
-     ('drop', 'matrix')),
-    ('cavity', ['--nx', '10', '--max-steps', '20'], ('fluid',)),
-    ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
-    ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas')),
-    ('sessile_drop', ['--nx', '8', '--max-steps', '50', '--no-gas'], ('liquid',))])
+@pytest.mark.parametrize('case, args, names', PARITY)
 def test_opencl_matches_openmp(case, args, names, tmp_path):
-    """Same particles, double precision: fields agree to <= 1e-8 after 50 steps (static
-    drop, WCSPH; rising bubble: gravity, slip and no-slip walls, 10:1) and 20 steps
-    (cavity, ISPH with both PCG solves: the iteration counts must agree too)."""
+    """Same particles, double precision: fields agree after 50 steps (static drop, WCSPH;
+    rising bubble: gravity, slip and no-slip walls, 10:1; sessile drop: wetting walls)
+    and 20 steps (cavity, ISPH with both PCG solves: the iteration counts must agree
+    too). Measured, relative to each field's largest value (|u| at least 1e-3): static
+    drop 4.2e-13, cavity 2.7e-15, rising bubble 1.6e-12 (the bubble's u), sessile drop
+    1.4e-12 (the gas's p): asserted at 5e-12."""
+    assert_backends_agree(case, args, names, tmp_path)
+
+
+def assert_backends_agree(case, args, names, tmp_path, tol=5e-12):
     from mpsph.postprocess import load_last
     runs = {}
     for label, extra in (('omp', ['--openmp']), ('ocl', ['--opencl', '--use-double'])):
@@ -113,7 +119,7 @@ def test_opencl_matches_openmp(case, args, names, tmp_path):
             if prop in ('u', 'v'):
                 scale = max(scale, 1e-3)
             diff = np.max(np.abs(a[prop] - b[prop])) / scale
-            assert diff <= 1e-8, (name, prop, diff)
+            assert diff <= tol, (name, prop, diff)
 
 
 def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
@@ -128,8 +134,7 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     os.utime(stale, (time.time() - 3600, time.time() - 3600))
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '10',
            '--density-ratio', '1000', '--viscosity-ratio', '100', '--c-ratio', '1',
-           '--t-end', '0.2',
-           '-d', str(tmp_path), '-q']
+           '--t-end', '0.2', '--openmp', '-d', str(tmp_path), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3, proc.stderr[-2000:]
     msg = proc.stderr.strip().splitlines()[-1]
@@ -148,7 +153,7 @@ def test_divergence_inside_pysph_is_reported_as_a_blow_up(tmp_path):
     import sys
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '6',
            '--density', 'mass', '--density-ratio', '1000', '--viscosity-ratio', '100',
-           '--c-ratio', '31.6', '--t-end', '0.01', '-d', str(tmp_path), '-q']
+           '--c-ratio', '31.6', '--t-end', '0.01', '--openmp', '-d', str(tmp_path), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3, proc.stderr[-2000:]
     msg = proc.stderr.strip().splitlines()[-1]

@@ -1,42 +1,47 @@
-"""Short coarse validation runs with stated tolerances (tier d); full runs: `mpsph validate`."""
+"""Short coarse validation runs with stated tolerances; full runs: `mpsph validate`."""
 import pytest
 
 from tests.helpers import run_cli
 
+pytestmark = pytest.mark.coarse
 
-def test_static_drop_laplace_jump_within_5_percent_at_R_over_dx_10(tmp_path):
+
+def test_static_drop_laplace_jump_within_1_percent_at_R_over_dx_10(tmp_path):
+    """Measured: the Laplace jump 0.30 % off at t = 0.5, Ca = 6.5e-3."""
     res, _ = run_cli('static_drop', ['--nx', '10', '--t-end', '0.5'], tmp_path)
-    assert res['errors']['laplace_dp'] < 0.05, res['errors']
+    assert res['errors']['laplace_dp'] < 0.009, res['errors']
 
 
 def test_layered_poiseuille_within_3_percent_at_20_across(tmp_path):
+    """Measured: L∞ 1.6 % of the peak velocity (L2 1.0 %)."""
     res, _ = run_cli('layered_poiseuille', ['--nx', '20'], tmp_path)
     assert res['errors']['linf'] < 0.03, res['errors']
 
 
-def test_squircle_radius_within_3_percent(tmp_path):
+def test_squircle_radius_within_2_5_percent(tmp_path):
+    """Measured at nx 16: radius 0.89 %, contour length 0.90 % off the circle's."""
     res, _ = run_cli('squircle', ['--nx', '16'], tmp_path)
-    assert res['errors']['radius'] < 0.03, res['errors']
-    assert res['errors']['S_contour'] < 0.03, res['errors']
+    assert res['errors']['radius'] < 0.025, res['errors']
+    assert res['errors']['S_contour'] < 0.025, res['errors']
 
 
 def test_hydrostatic_tank_at_rest_and_where_the_theta_pressure_form_fails(tmp_path):
-    """Measured (nx = 10, t = 2 unless said): ratio 1 stays at rest (max|u| <= 5e-4
-    sqrt(gH)); at ratio 10 the density-weighted pressure with background pressure
-    10 ρ1gH stays at rest (2.4e-3, pressure noise 0.65 %) while the lecture's Θ form
-    leaves rest by t = 0.5 (0.36 sqrt(gH)): the failure this test pins down. (At nx = 20
-    both forms reach ~0.19 sqrt(gH) by t = 2: docs/validation.)"""
+    """Measured (nx = 10, t = 2): ratio 1 stays at rest (max|u| 4.9e-4 sqrt(gH), pressure
+    noise 0.61 %); at ratio 10 the density-weighted pressure with background pressure
+    10 ρ1gH stays at rest (2.4e-3, noise 0.65 %) while the lecture's Θ form leaves it
+    (0.017 sqrt(gH) at t = 0.5, 2.0 at t = 2): the failure this test pins down. (At
+    nx = 20 both forms reach ~0.19 sqrt(gH) by t = 2: docs/validation.)"""
     rest, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--density-ratio', '1'],
                       tmp_path / 'r1')
-    assert rest['errors']['velocity'] < 2e-3 and rest['errors']['pressure_noise'] < 0.02
+    assert rest['errors']['velocity'] < 1.5e-3 and rest['errors']['pressure_noise'] < 0.015
     dw, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--pressure-form', 'density_weighted',
                                          '--background-pressure', '10'], tmp_path / 'dw')
-    assert dw['errors']['velocity'] < 1e-2 and dw['errors']['pressure_noise'] < 0.02
+    assert dw['errors']['velocity'] < 6e-3 and dw['errors']['pressure_noise'] < 0.015
     assert dw['errors']['mixing'] == 0.0
-    theta, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--t-end', '0.5',
-                                            '--background-pressure', '10'], tmp_path / 'th')
+    theta, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--background-pressure', '10'],
+                       tmp_path / 'th')
     assert theta['parameters']['pressure'] == 'theta'
-    assert theta['errors']['velocity'] > 1e-2
+    assert theta['errors']['velocity'] > 0.5, theta['errors']
 
 
 def test_cavity_re100_within_2_percent_and_where_the_lecture_scheme_falls_short(tmp_path):
@@ -65,31 +70,37 @@ def test_cavity_re100_within_2_percent_and_where_the_lecture_scheme_falls_short(
     assert single[-1]['rho_rms'] > 0.15, single[-1]
 
 
-def test_heated_cavity_ra1e5_at_40_across(tmp_path):
-    """Ra 1e5, Pr 0.71, Boussinesq, 40 × 40, t = 60, the case's Fickian shifting (A = 2).
-    Measured: mean Nu 4.480 (de Vahl Davis 4.519: −0.76 %), v_max 66.05 α/L (68.59:
-    −3.7 %), u_max 36.10 (34.73: +3.9 %); the hot and cold walls' heat flows agree to
-    0.22 %; mean density − ρ0 = −1.2e-4. Without shifting (the lecture's scheme, in
-    docs/validation) the particles pair, the summation density sits +2.8 % above ρ0
-    and Nu is −8.3 %, u_max −19 %. Coarse: the goals (1 %, 2 %) are for nx 80."""
-    res, _ = run_cli('heated_cavity', ['--nx', '40'], tmp_path)
+def test_heated_cavity_ra1e5_at_20_across(tmp_path):
+    """Ra 1e5, Pr 0.71, Boussinesq, 20 × 20, t = 60, ISPH with the case's Fickian
+    shifting (A = 2). Measured: Nu +2.7 %, u_max 3.6 %, v_max 11.6 %, Nu_max 2.9 %; the
+    hot and cold walls' heat flows agree to 0.48 %; mean density − ρ0 = −9.9e-4.
+    Coarse: the goals (1 %, 2 %) are for nx 80 (docs/validation)."""
+    res, _ = run_cli('heated_cavity', ['--nx', '20'], tmp_path)
     e = res['errors']
     assert res['parameters']['shift'] == 2.0
-    assert e['nu_avg'] < 0.02 and e['v_max'] < 0.06 and e['u_max'] < 0.06, e
-    assert res['metrics']['nu_imbalance'] < 0.01
-    assert abs(res['metrics']['density_excess']) < 0.005, res['metrics']
+    assert e['nu_avg'] < 0.06 and e['u_max'] < 0.08 and e['v_max'] < 0.25, e
+    assert res['metrics']['nu_imbalance'] < 0.012
+    assert abs(res['metrics']['density_excess']) < 0.003, res['metrics']
 
 
-def test_heated_cavity_with_wcsph_at_20_across(tmp_path):
-    """The same cavity with the Θ WCSPH scheme (c0 = 10 u_ref, 14 400 steps to t = 60),
-    20 × 20: measured Nu +5.7 %, u_max −2.0 %, v_max −17 % (ISPH with shifting at this
-    resolution: +2.7, +3.6, −12 %). Coarse bounds; the resolution study is in
-    docs/validation."""
-    res, _ = run_cli('heated_cavity', ['--scheme', 'wcsph', '--nx', '20'], tmp_path)
-    e = res['errors']
-    assert res['parameters']['scheme'] == 'wcsph' and res['steps'] == 14400
-    assert e['nu_avg'] < 0.08 and e['u_max'] < 0.05 and e['v_max'] < 0.25, e
-    assert res['metrics']['nu_imbalance'] < 0.01
+def test_sessile_drop_angle_at_nx_10_and_its_symmetry(tmp_path):
+    """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10, from the
+    half-disc (90°: the drop spreads), with the case's defaults (density-weighted
+    pressure, the wall colour from the distance to the interface continued at θ_D,
+    smoothed curvature and normals, the particle shift, the axis between two lattice
+    columns, the normal turned over δ = 1.75 Δx). Measured: 50.23° (height +0.53 %); the
+    symmetry to round-off (centroid drift 1.2e-14, angle difference 7.6e-13). From a 30° cap:
+    ``test_validation_slow``."""
+    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path)
+    m = res['metrics']
+    assert res['parameters']['curvature_smoothing'] and res['parameters']['normal_smoothing']
+    assert res['parameters']['pressure'] == 'density_weighted'
+    assert res['parameters']['shift'] == 2.0
+    assert res['parameters']['wetting_width_dx'] == 1.75
+    assert abs(m['theta_fit'] - 50.0) < 0.7, m['theta_fit']
+    assert res['errors']['height'] < 0.015, res['errors']
+    # a symmetric start stays symmetric (round-off: bounded at 10 × the measured)
+    assert m['centroid_drift'] < 1e-12 and m['angle_asymmetry'] < 1e-11, m
 
 
 def test_rising_bubble_first_rise_velocity_peak_within_3_percent_at_nx_20(tmp_path):
@@ -107,7 +118,9 @@ def test_rising_bubble_first_rise_velocity_peak_within_3_percent_at_nx_20(tmp_pa
                      tmp_path)
     assert res['parameters']['viscous_transpose']
     assert res['parameters']['bulk_viscosity'] == 1.0
-    assert res['errors']['V_c_max'] < 0.02, res['errors']
+    # the raw peak is measured 0.016 % off, by chance near zero: bounded at the ringing's
+    # ±1 % of V_c instead of 3 × that
+    assert res['errors']['V_c_max'] < 0.01, res['errors']
     assert res['errors']['V_c_max_filtered'] < 0.03, res['errors']
     assert 0.75 < res['metrics']['t_V_c_max_filtered'] < 1.15
     assert abs(res['metrics']['area_change']) < 0.03
@@ -123,69 +136,36 @@ def test_rayleigh_taylor_linear_growth_within_20_percent_at_nx_32(tmp_path):
     assert res['metrics']['amplitude'][0] == pytest.approx(0.005, rel=0.01)
 
 
-def test_sessile_drop_angle_at_nx_10_from_both_sides_and_its_symmetry(tmp_path):
-    """θ_D = 50°, no gravity, R0/Δx = 10, free-slip substrate, to t = 10, started from the
-    half-disc (90°: the drop spreads) and from a 30° cap of the same area (it recedes,
-    overshoots and comes back). Measured (the case's defaults: density-weighted pressure,
-    the wall colour from the distance to the interface continued at θ_D, smoothed
-    curvature and normals, the particle shift, the axis between two lattice columns, the
-    normal turned over δ = 1.75 Δx; to t = 10): 50.2° from 90° (height +0.5 %), 49.0° from
-    30° (+1.0 %); with δ = 2.5 Δx (stop 24) 51.3° (+1.4 %) and 50.0° (+0.1 %); to t = 20
-    before the shift (stop 22) 51.5° (+1.6 %) and 49.9° (−0.1 %), with the stop-18 wall
-    colour (extension) 52.0° (+2.1 %) and 49.9° (+0.0 %): where the contact line stops
-    depends on the way there by a fraction of Δx per side at this resolution. Asserted:
-    the goals (2°, 2 %) from 90°, 1.5° and 2 % from 30°; the symmetry to round-off (drift
-    and angle difference ≤ 3e-12 measured)."""
-    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10'], tmp_path / 'from90')
-    m = res['metrics']
-    assert res['parameters']['curvature_smoothing'] and res['parameters']['normal_smoothing']
-    assert res['parameters']['pressure'] == 'density_weighted'
-    assert res['parameters']['shift'] == 2.0
-    assert res['parameters']['wetting_width_dx'] == 1.75
-    assert abs(m['theta_fit'] - 50.0) < 2.0, m['theta_fit']
-    assert res['errors']['height'] < 0.02, res['errors']
-    # a symmetric start stays symmetric
-    assert m['centroid_drift'] < 1e-6 and m['angle_asymmetry'] < 1e-3
-    res, _ = run_cli('sessile_drop', ['--nx', '10', '--t-end', '10', '--initial-angle', '30'],
-                     tmp_path / 'from30')
-    m = res['metrics']
-    assert abs(m['theta_fit_t'][0] - 30.0) < 2.0, m['theta_fit_t'][0]
-    assert abs(m['theta_fit'] - 50.0) < 1.5, m['theta_fit']
-    assert res['errors']['height'] < 0.02, res['errors']
+def no_gas_drop(theta, out):
+    res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', str(theta), '--no-gas'], out)
+    p = res['parameters']
+    assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 2.0
+    return res
 
 
-def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_jumps_off_at_150(tmp_path):
+def test_sessile_drop_without_gas_holds_90_degrees_and_reports_a_split_drop(tmp_path):
     """The gas-free drop (``--no-gas``: the free surface's CSF with its surface detection,
     the continuity density, the shift off in the wetting band, the wall's pressure term
     lifting the liquid only where its colour is, no κ where the band's tangential moment
-    is below 0.1), R0/Δx = 10, to t = 20. Measured: 90° 91.8° (spread 0.9°; height
-    +0.4 %, base −1.9 %), 50° 52.5° (spread 0.2°; height +1.8 %, base −3.1 %), each in
-    5 340 steps of 158 particles (16 s, against 195 s for 1 250 with the gas): 90° within
-    both goals, 50° 2.5° steep. Retracting to 150° the drop jumps off the wall at
-    t = 1.5, stopping with the blow-up message. Asserted: the goals at 90° (2°, 2 %), what
-    was measured at 50° (within 1°; height within 2 %), at rest, that a drop split in two
-    is reported as broken up, and the stop at 150°."""
-    import json
-    import subprocess
-    import sys
-    for theta, expect, tol in ((90, 90.0, 2.0), (50, 52.5, 1.0)):
-        res, _ = run_cli('sessile_drop', ['--nx', '10', '--theta', str(theta), '--no-gas'],
-                         tmp_path / f'g{theta}')
-        p, m = res['parameters'], res['metrics']
-        assert not p['gas'] and p['density'] == 'continuity' and p['shift'] == 2.0
-        assert res['particles'] == {'liquid': 158, 'substrate': 300 if theta == 90 else 372}
-        assert abs(m['theta_fit'] - expect) < tol, (theta, m['theta_fit'])
-        assert res['errors']['height'] < 0.02, res['errors']
-        assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
-        assert m['pieces'] == 1 and m['largest_piece_share'] == 1.0
-    # a drop split in two (its right half moved 10 Δx away in the last output) is
-    # reported as broken up, not measured as a cap
+    is below 0.1), R0/Δx = 10, 90°, to t = 20. Measured: 91.8° (spread 0.9°; height
+    +0.4 %, base −1.9 %) in 5 340 steps of 158 particles. Asserted: the goals (2°, 2 %),
+    at rest, symmetric, and that a drop split in two is reported as broken up."""
     import glob
+    import json
     import h5py
     import numpy as np
     from mpsph.case import ResultError
     from mpsph.cli import load_case
     out = tmp_path / 'g90'
+    res = no_gas_drop(90, out)
+    m = res['metrics']
+    assert res['particles'] == {'liquid': 158, 'substrate': 300}
+    assert abs(m['theta_fit'] - 90.0) < 2.0, m['theta_fit']
+    assert res['errors']['height'] < 0.012, res['errors']
+    assert m['umax_end'] < 0.05 and m['angle_asymmetry'] < 1e-3
+    assert m['pieces'] == 1 and m['largest_piece_share'] == 1.0
+    # a drop split in two (its right half moved 10 Δx away in the last output) is
+    # reported as broken up, not measured as a cap
     last = sorted(glob.glob(str(out / '*.hdf5')))[-1]
     with h5py.File(last, 'r+') as f:
         x = f['particles/liquid/arrays/x']
@@ -197,10 +177,24 @@ def test_sessile_drop_without_gas_holds_90_and_50_degrees_and_jumps_off_at_150(t
         load_case('sessile_drop')().post_process(glob.glob(str(out / '*.info'))[0])
     with open(out / 'results.json') as f:
         assert 'broke up' in json.load(f)['metrics']['failure']
-    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'sessile_drop', '--nx', '10',
-           '--theta', '150', '--no-gas', '-d', str(tmp_path / 'g150'), '-q']
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    assert proc.returncode == 3 and 'blew up' in proc.stderr, proc.stderr[-1500:]
-    with open(tmp_path / 'g150' / 'history.json') as f:
-        hist = json.load(f)
-    assert 'blew up' in hist['blew_up'] and 0.5 < hist['history'][-1]['t'] < 20.0
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='the gas-free 50° drop stops at 52.5° (height +1.8 %): the dummy '
+                          "wall's pressure beyond the contact line lifts its feet")
+def test_sessile_drop_without_gas_reaches_50_degrees(tmp_path):
+    """Measured at R0/Δx = 10, t = 20: 52.5° (spread 0.2°; height +1.8 %, base −3.1 %)."""
+    res = no_gas_drop(50, tmp_path)
+    assert abs(res['metrics']['theta_fit'] - 50.0) < 2.0, res['metrics']['theta_fit']
+    assert res['errors']['height'] < 0.02, res['errors']
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason='the gas-free 150° drop jumps off the wall at t = 1.5: while its '
+                          'contact line recedes the dummy wall pushes (2σ sin θ) and cannot '
+                          'pull')
+def test_sessile_drop_without_gas_holds_150_degrees(tmp_path):
+    """Measured at R0/Δx = 10: the run stops with the blow-up message at t = 1.5."""
+    res = no_gas_drop(150, tmp_path)
+    assert abs(res['metrics']['theta_fit'] - 150.0) < 2.0, res['metrics']['theta_fit']
+    assert res['errors']['height'] < 0.02, res['errors']

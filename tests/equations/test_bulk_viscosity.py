@@ -1,5 +1,5 @@
-"""The bulk-viscous pressure alone against analytic fields (tier a) and a standing
-sound wave's decay rate against the linear acoustic theory (tier b)."""
+"""The bulk-viscous pressure alone against analytic fields and a standing
+sound wave's decay rate against the linear acoustic theory."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

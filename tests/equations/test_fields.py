@@ -1,4 +1,4 @@
-"""Density, EOS, momentum and wall equations alone against analytic fields (tier a)."""
+"""Density, EOS, momentum and wall equations alone against analytic fields."""
 import numpy as np
 import pytest
 from pysph.base.kernels import QuinticSpline, WendlandQuintic

@@ -1,4 +1,4 @@
-"""Heat conduction alone against analytic fields (tier a)."""
+"""Heat conduction alone against analytic fields."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

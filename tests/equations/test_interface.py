@@ -1,4 +1,4 @@
-"""Interface equations alone against analytic fields (tier a)."""
+"""Interface equations alone against analytic fields."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

@@ -1,14 +1,14 @@
-"""The ISPH pressure Poisson solver (PCG) and the density correction alone (tier a)."""
+"""The ISPH pressure Poisson solver (PCG) and the density correction alone."""
 import numpy as np
 import pytest
 from pysph.base.nnps import DomainManager
 from pysph.sph.equation import Equation, Group
+from pysph.tools.sph_evaluator import SPHEvaluator
 
 from mpsph.domain import NoSlipMirrorDomainManager
 from mpsph.equations.isph import DensityCorrectionDisplacement, DensityDeficitRHS
+from mpsph.schemes.groups import name_groups
 from mpsph.schemes.isph import ISPHProjectionScheme
-from pysph.tools.sph_evaluator import SPHEvaluator
-
 from tests.helpers import evaluate, lattice
 
 
@@ -152,7 +152,7 @@ def shift_scheme(dx, thermal=False):
 def apply_shift(s, pa, dm, dt):
     """One shift of the scheme's evaluation 2 (density, δr, Taylor correction), then the move."""
     from pysph.sph.equation import Group as G
-    groups = s._density_groups() + [G(equations=s.shift_equations())]
+    groups = name_groups(s._density_groups() + [G(equations=s.shift_equations())], 'shift')
     ev = SPHEvaluator([pa], groups, dim=2, kernel=s.get_kernel(), domain_manager=dm)
     ev.evaluate(dt=dt)
     pa.x[:] += pa.ax

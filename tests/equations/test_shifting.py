@@ -1,4 +1,4 @@
-"""The two-phase WCSPH particle shift alone on static particle sets (tier a)."""
+"""The two-phase WCSPH particle shift alone on static particle sets."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

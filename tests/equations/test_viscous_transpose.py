@@ -1,4 +1,4 @@
-"""The (∇u)ᵀ·∇μ viscous term alone against analytic fields (tier a)."""
+"""The (∇u)ᵀ·∇μ viscous term alone against analytic fields."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

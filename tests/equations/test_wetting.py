@@ -1,4 +1,4 @@
-"""The contact-angle normal alone on static particle sets (tier a)."""
+"""The contact-angle normal alone on static particle sets."""
 import numpy as np
 import pytest
 from pysph.base.kernels import WendlandQuintic

@@ -1,4 +1,4 @@
-"""Interface metrics on synthetic particle sets with known answers (tier a)."""
+"""Interface metrics on synthetic particle sets with known answers."""
 import math
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""A standing sound wave in a periodic box (tier b): the bulk-viscous pressure damps
+"""A standing sound wave in a periodic box: the bulk-viscous pressure damps
 it at the linear acoustic rate ν_b k²/2; without it the inviscid wave keeps its
 amplitude."""
 import numpy as np
@@ -7,6 +7,8 @@ from pysph.base.nnps import DomainManager
 from pysph.solver.application import Application
 
 from mpsph.schemes.wcsph import Phase, ThetaWCSPHScheme
+
+pytestmark = pytest.mark.coarse
 
 L, NX, NY, C0, U0 = 1.0, 40, 8, 10.0, 1e-3
 K = 2 * np.pi / L

@@ -70,6 +70,7 @@ def test_time_step_limits():
     assert s.dt_limits()['bulk_viscous'] == pytest.approx(0.125 * h * h / 2.0)
 
 
+@pytest.mark.smoke
 def test_continuity_variant_runs_the_static_drop(tmp_path):
     res, _ = run_cli('static_drop', ['--nx', '6', '--max-steps', '20', '--density',
                                      'continuity'], tmp_path)
