@@ -61,6 +61,15 @@ class MpsphCase(Application):
     scheme_defaults = {}
 
     # -- options ---------------------------------------------------------
+    def _setup_argparse(self):
+        super()._setup_argparse()
+
+        def error(message):
+            # argparse's own errors (an unknown option, a value of the wrong type)
+            # as mpsph's: one line, no usage block (``mpsph run``: exit status 2)
+            raise ParameterError(message)
+        self.arg_parse.error = error
+
     def initialize(self):
         # Reuse each step's neighbour lists in all groups (measured: -13 % time per
         # step on the 6400-particle squircle, serial); the GPU NNPS caches anyway.
@@ -246,17 +255,22 @@ class MpsphCase(Application):
     def _blow_up(self, solver, why):
         self.blew_up = f"blew up in step {solver.count + 1} (t = {solver.t + solver.dt:.6g}): {why}"
         self._save_history()
-        # outputs are written before post_step, so every file this run wrote predates
-        # the failed check; the newest is the last good one (a file older than the
-        # run is another run's, into the same directory)
-        files = sorted(f for f in os.listdir(self.output_dir)
-                       if f.endswith(('.hdf5', '.npz')) and os.path.getmtime(
-                           os.path.join(self.output_dir, f)) >= self._started)
-        last = files[-1] if files else 'none'
+        last = self.last_output()
         raise BlowUpError(
             f"mpsph: {self.case_name} blew up in step {solver.count + 1} "
             f"(t = {solver.t + solver.dt:.6g}): {why}. Last good output: "
-            f"{os.path.join(self.output_dir, last)}")
+            f"{last or os.path.join(self.output_dir, 'none')}")
+
+    def last_output(self):
+        """The output file of this run's highest step (rank 0's in a distributed run), or
+        None. Outputs are written before ``post_step``, so after a failed check it is the
+        last good one. By step, not by name: PySPH does not pad the step count
+        (``_99999`` sorts after ``_100000``); a file older than the run is another run's,
+        into the same directory."""
+        from mpsph.postprocess import output_steps
+        files = [os.path.join(self.output_dir, f) for f in os.listdir(self.output_dir)]
+        steps = output_steps(f for f in files if os.path.getmtime(f) >= self._started)
+        return steps[max(steps)][0] if steps else None
 
     def setup(self, argv=None):
         self.history = []
