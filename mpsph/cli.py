@@ -4,7 +4,8 @@
 Modelled on ``pysph run``; PySPH cannot discover third-party examples, so the cases
 are looked up in :mod:`mpsph.examples` (installed with the package).
 
-``mpsph run`` exits with 3 when the run blew up (the message names the last good output)
+``mpsph run`` exits with 2 and one line ``mpsph: error: …`` on a bad option or
+parameter (before any code generation), with 3 when the run blew up (the message names the last good output)
 and with 4 when it finished in a state that is not the case's (a sessile drop that broke
 up; results.json is kept, the reason in its ``metrics['failure']``).
 """
@@ -48,10 +49,17 @@ def case_modules():
 
 def load_case(name):
     """The Application class ``App`` of case ``name``."""
+    from mpsph.validate import ParameterError
     names = case_modules()
     if name not in names:
-        raise SystemExit(f"mpsph: unknown case {name!r}; known cases: {', '.join(names)}")
+        raise ParameterError(f"unknown case {name!r}; known cases: {', '.join(names)}")
     return importlib.import_module(f'mpsph.examples.{name}').App
+
+
+def error_line(exc):
+    """``mpsph: error: …`` on one line for a bad option or parameter."""
+    text = ' '.join(str(exc).split())
+    return 'mpsph: error: ' + (text[len('mpsph: '):] if text.startswith('mpsph: ') else text)
 
 
 def list_cases(out=sys.stdout):
@@ -102,8 +110,12 @@ def main(argv=None):
             list_cases()
             return 0
         from mpsph.case import BlowUpError, ResultError
+        from mpsph.validate import ParameterError
         try:
             run_case(rest[0], rest[1:])
+        except ParameterError as exc:
+            print(error_line(exc), file=sys.stderr)
+            return 2
         except BlowUpError as exc:
             print(exc, file=sys.stderr)
             return 3
@@ -117,7 +129,9 @@ def main(argv=None):
     if cmd == 'bench':
         from mpsph.bench import main as bmain
         return bmain(rest)
-    raise SystemExit(f"mpsph: unknown command {cmd!r} (use 'run', 'validate' or 'bench')")
+    print(f"mpsph: error: unknown command {cmd!r} (use 'run', 'validate' or 'bench')",
+          file=sys.stderr)
+    return 2
 
 
 if __name__ == '__main__':
