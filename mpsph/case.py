@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import sys
 import time
 
 import numpy as np
@@ -256,6 +257,12 @@ class MpsphCase(Application):
         self.blew_up = f"blew up in step {solver.count + 1} (t = {solver.t + solver.dt:.6g}): {why}"
         self._save_history()
         last = self.last_output()
+        if last and getattr(self, 'rank', 0) == 0:
+            steps = self._run_outputs()
+            try:
+                self.draw_state(steps[max(steps)], self.blew_up)
+            except Exception as exc:      # the report below matters more than the figure
+                print(f'mpsph: no figure of the last good output ({exc})', file=sys.stderr)
         raise BlowUpError(
             f"mpsph: {self.case_name} blew up in step {solver.count + 1} "
             f"(t = {solver.t + solver.dt:.6g}): {why}. Last good output: "
@@ -267,10 +274,42 @@ class MpsphCase(Application):
         last good one. By step, not by name: PySPH does not pad the step count
         (``_99999`` sorts after ``_100000``); a file older than the run is another run's,
         into the same directory."""
+        steps = self._run_outputs()
+        return steps[max(steps)][0] if steps else None
+
+    def _run_outputs(self):
+        """{step: files} of the outputs this run wrote."""
         from mpsph.postprocess import output_steps
         files = [os.path.join(self.output_dir, f) for f in os.listdir(self.output_dir)]
-        steps = output_steps(f for f in files if os.path.getmtime(f) >= self._started)
-        return steps[max(steps)][0] if steps else None
+        return output_steps(f for f in files if os.path.getmtime(f) >= self._started)
+
+    def draw_state(self, files, title):
+        """The particles of one output (all ranks' ``files``) as ``<case_name>.png``, the
+        fluids coloured by their speed: the figure of a run that stopped before its
+        case's own plot could be drawn."""
+        from mpsph.postprocess import load_step
+        data = load_step(files)
+        fig, ax = subplots(figsize=(6, 6))
+        vmax = max((np.sqrt(pa.u ** 2 + pa.v ** 2 + pa.w ** 2).max()
+                    for name, pa in data['arrays'].items()
+                    if name in self.scheme.fluids and pa.get_number_of_particles()),
+                   default=0.0) or 1.0
+        for name, pa in data['arrays'].items():
+            real = pa.tag == 0
+            if name in self.scheme.fluids:
+                speed = np.sqrt(pa.u ** 2 + pa.v ** 2 + pa.w ** 2)[real]
+                sc = ax.scatter(pa.x[real], pa.y[real], c=speed, s=4, vmin=0, vmax=vmax,
+                                cmap='viridis')
+            else:
+                ax.scatter(pa.x[real], pa.y[real], s=4, color='0.7')
+        if self.scheme.fluids:
+            fig.colorbar(sc, ax=ax, shrink=0.8, label='|u|')
+        ax.set_aspect('equal')
+        t = data['solver_data'].get('t', float('nan'))
+        import textwrap
+        ax.set_title(f'{self.case_name}, last good output: t = {t:.6g}\n' +
+                     textwrap.fill(title, 80), fontsize=8)
+        self.save_figure(fig)
 
     def setup(self, argv=None):
         self.history = []

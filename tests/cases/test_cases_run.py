@@ -125,7 +125,7 @@ def assert_backends_agree(case, args, names, tmp_path, tol=5e-12):
 def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     """Density ratio 1000 with equal sound speeds is unstable (the light phase is
     1000 times softer): the run must stop with a message naming the last good file,
-    not a newer-named one an earlier run left in the same directory."""
+    not a newer-named one an earlier run left in the same directory, and draw it."""
     import subprocess
     import sys
     import time
@@ -144,6 +144,8 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     from pysph.solver.utils import load
     arrays = load(last)['arrays']
     assert all(np.all(np.isfinite(pa.u)) for pa in arrays.values())
+    # the figure shows that last good state
+    assert (tmp_path / 'static_drop.png').exists()
 
 
 def test_divergence_inside_pysph_is_reported_as_a_blow_up(tmp_path):
