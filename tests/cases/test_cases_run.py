@@ -33,30 +33,24 @@ def run_small(name, tmp_path, extra=(), steps=5):
     return res, out
 
 
-@pytest.mark.parametrize('name', sorted(SMALL))
-def test_case_runs_on_openmp(name, tmp_path):
-    res, out = run_small(name, tmp_path, ['--openmp'])
+# the scheme variants that, with every case's defaults, run every equation class the
+# cases use (test_equation_coverage checks it against every option of tests/regression)
+VARIANTS = [('static_drop', ['--density', 'mass']), ('heated_cavity', ['--ga', '0.2']),
+            ('sessile_drop', ['--no-gas']),
+            ('sessile_drop', ['--wall-color-model', 'extension'])]
+CPU_ONLY = [('cavity', ['--walls', 'ghost'])]   # PySPH's mirror domain manager
+OPENMP_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS + CPU_ONLY
+OPENCL_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS
+
+
+@pytest.mark.parametrize('name, extra', OPENMP_RUNS)
+def test_case_runs_on_openmp(name, extra, tmp_path):
+    res, out = run_small(name, tmp_path, ['--openmp'] + extra)
     assert KEYS <= set(res)
     assert res['case'] == name and res['steps'] == 5 and res['backend'] == 'cython-openmp'
     assert all(np.isfinite(v) for v in res['errors'].values())
     assert any(f.endswith('.png') for f in os.listdir(out))
-
-
-# scheme variants that select other equation classes, so they compile on OpenCL too
-# (options that change only the scene, such as rayleigh_taylor --linear, add nothing)
-VARIANTS = [('static_drop', ['--density', 'continuity', '--curvature-smoothing']),
-            ('hydrostatic_tank', ['--pressure-form', 'density_weighted']),
-            ('cavity', ['--scheme', 'wcsph']), ('cavity', ['--correction', 'single']),
-            ('heated_cavity', ['--ga', '0.2']), ('heated_cavity', ['--scheme', 'wcsph']),
-            ('sessile_drop', ['--eo', '5', '--substrate', 'no_slip']),
-            ('sessile_drop', ['--no-gas'])]
-
-
-@pytest.mark.parametrize('extra', [['--walls', 'ghost'], ['--scheme', 'wcsph']])
-def test_cavity_variants_run_on_openmp(extra, tmp_path):
-    res, out = run_small('cavity', tmp_path, ['--openmp'] + extra)
-    assert res['steps'] == 5 and all(np.isfinite(v) for v in res['errors'].values())
-    if res['parameters']['scheme'] == 'isph':
+    if name == 'cavity':
         assert res['metrics']['ppe_iterations_mean'] >= 1
 
 
@@ -72,7 +66,7 @@ def test_cavity_ghost_walls_refuse_gpu_and_wcsph(tmp_path):
 
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
-@pytest.mark.parametrize('name, extra', [(n, []) for n in sorted(SMALL)] + VARIANTS)
+@pytest.mark.parametrize('name, extra', OPENCL_RUNS)
 def test_case_runs_on_opencl(name, extra, tmp_path):
     res, out = run_small(name, tmp_path, ['--opencl', '--use-double'] + extra)
     assert res['backend'] == 'opencl' and res['steps'] == 5
