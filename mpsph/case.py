@@ -256,9 +256,9 @@ class MpsphCase(Application):
     def _blow_up(self, solver, why):
         self.blew_up = f"blew up in step {solver.count + 1} (t = {solver.t + solver.dt:.6g}): {why}"
         self._save_history()
-        last = self.last_output()
+        steps = self._run_outputs()
+        last = steps[max(steps)][0] if steps else None
         if last and getattr(self, 'rank', 0) == 0:
-            steps = self._run_outputs()
             try:
                 self.draw_state(steps[max(steps)], self.blew_up)
             except Exception as exc:      # the report below matters more than the figure
