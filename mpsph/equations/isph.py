@@ -17,6 +17,8 @@ solver itself (the operator K, CG) is :mod:`mpsph.equations.pcg`.
 from compyle.api import declare
 from pysph.sph.equation import Equation
 
+from mpsph.equations.pcg import interface_pair_density
+
 
 class VelocityDivergenceRHS(Equation):
     r"""**Right-hand side of the projection: the divergence of the predicted velocity**
@@ -45,6 +47,109 @@ class VelocityDivergenceRHS(Equation):
         vdw = VIJ[0] * DWIJ[0] + VIJ[1] * DWIJ[1] + VIJ[2] * DWIJ[2]
         # VIJ = u_a - u_b, so -(u_b - u_a)·∇W = +VIJ·∇W
         d_rhs[d_idx] += s_m[s_idx] / s_rho[s_idx] * vdw / dt
+
+
+class WallNeumannDivergenceRHS(Equation):
+    r"""**Dummy walls in the projection's right-hand side: a Neumann wall**
+
+    A wall particle w seen from fluid particle a stands for the mirror image of a,
+    with a's density, the slip mirror velocity u^m_w (normal part reversed,
+    :class:`mpsph.equations.walls.WallNormalVelocity`) and, under the body force g,
+    the hydrostatic wall pressure p_w^{(a)} = p_a + ρ_a g·(r_w − r_a) (the wall's
+    n·∇p = ρ g·n). That pressure's pair term in K, c_aw (p_a − p_w), is known and
+    moves to the right-hand side; the velocity source drops the g δt that it carries:
+
+    .. math::
+
+        b_a \mathrel{+}= \sum_w \Big[\frac{m_w}{\rho_w}
+        \frac{(\mathbf{u}^*_a - \mathbf{g}\,\delta t - \mathbf{u}^m_w)\cdot
+        \nabla_a W_{aw}}{\delta t}
+        + \frac{4\,(\mathbf{r}_{aw}\cdot\nabla_a W_{aw})\,
+        (\mathbf{g}\cdot\mathbf{r}_{aw})}{(\Theta_a + \Theta_w)(r_{aw}^2 + \eta^2)}\Big],
+
+    the last term being −c_aw ρ_a g·r_aw with the volume-form coefficient of
+    :class:`mpsph.equations.pcg.PPEStart` at ρ_w = ρ_a (the density cancels: any
+    number of phases may touch the wall). K keeps its zero-flux form (walls not in
+    it, symmetric). The gradient takes the same walls
+    (:class:`WallNeumannPressureGradient`). Why, measured on the tank's channel
+    (``tests/equations/test_isph.py``): the walls' own velocity in the divergence
+    carries half the flux of a normal velocity (the SPH derivative of the jump
+    falls half on each side) and one projection of a uniform velocity into the
+    walls left 55 % of it; the mirror velocity and the gradient's wall term leave
+    1.3 %. The layered tank at rest kept a steady sink of ~0.8 g δt without the
+    hydrostatic wall. Putting the normal velocity's flux in K's form instead of the
+    mirror source made the projection amplify a random field near the walls
+    (4 % a step, measured), so the velocity enters only through the divergence.
+    mpsph's form (the mirror walls of Adami et al. 2012 applied to the PPE).
+
+    Parameters
+    ----------
+    gx, gy, gz : float
+        Body acceleration of the fluid (zero where it is folded into the pressure).
+
+    Properties: ``d_rhs``, ``d_theta``, ``d_u, d_v, d_w``, ``s_m``, ``s_rho``,
+    ``s_theta``, ``s_umx, s_umy, s_umz``.
+    """
+
+    def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def loop(self, d_idx, d_rhs, d_theta, d_u, d_v, d_w, s_idx, s_m, s_rho, s_theta, s_umx,
+             s_umy, s_umz, XIJ, DWIJ, R2IJ, EPS, dt):
+        vdw = ((d_u[d_idx] - s_umx[s_idx]) * DWIJ[0] + (d_v[d_idx] - s_umy[s_idx]) * DWIJ[1]
+               + (d_w[d_idx] - s_umz[s_idx]) * DWIJ[2])
+        gdw = self.gx * DWIJ[0] + self.gy * DWIJ[1] + self.gz * DWIJ[2]
+        gdr = self.gx * XIJ[0] + self.gy * XIJ[1] + self.gz * XIJ[2]
+        rdw = XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
+        d_rhs[d_idx] += (s_m[s_idx] / s_rho[s_idx] * (vdw / dt - gdw)
+                         + 4.0 * rdw * gdr / ((d_theta[d_idx] + s_theta[s_idx])
+                                              * (R2IJ + EPS)))
+
+
+class WallNeumannPressureGradient(Equation):
+    r"""**Dummy walls in the projection's pressure gradient: the same Neumann wall**
+
+    The wall pressure of :class:`WallNeumannDivergenceRHS` with the push that stops
+    the fluid's normal velocity u^n_w (:class:`mpsph.equations.walls.
+    WallNormalVelocity`) in one step, p_w − p_a = −ρ_a q_w·r_aw; the volume-form pair
+    of :class:`ProjectionPressureAcceleration` at ρ_w = ρ_a gives
+
+    .. math::
+
+        \mathbf{a}_a \mathrel{+}= \sum_w \frac{2\,\mathbf{q}_w\cdot\mathbf{r}_{aw}}
+        {\Theta_a + \Theta_w}\nabla_a W_{aw},
+        \qquad \mathbf{q}_w = \mathbf{g} + \mathbf{u}^n_w/\delta t,
+
+    a particle's hydrostatic support from the wall, whatever its density, and the
+    push that stops it going through the wall. Put it in the group of
+    :class:`ProjectionPressureAcceleration` (which zeroes the accelerations), wall
+    sources.
+
+    Parameters
+    ----------
+    gx, gy, gz : float
+        Body acceleration of the fluid (as for the right-hand side).
+
+    Properties: ``d_au, d_av, d_aw``, ``d_theta``, ``s_theta``, ``s_unx, s_uny, s_unz``.
+    """
+
+    def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
+        self.gx = gx
+        self.gy = gy
+        self.gz = gz
+        super().__init__(dest, sources)
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_theta, s_idx, s_theta, s_unx, s_uny, s_unz,
+             XIJ, DWIJ, dt):
+        qr = ((self.gx + s_unx[s_idx] / dt) * XIJ[0] + (self.gy + s_uny[s_idx] / dt) * XIJ[1]
+              + (self.gz + s_unz[s_idx] / dt) * XIJ[2])
+        fac = 2.0 * qr / (d_theta[d_idx] + s_theta[s_idx])
+        d_au[d_idx] += fac * DWIJ[0]
+        d_av[d_idx] += fac * DWIJ[1]
+        d_aw[d_idx] += fac * DWIJ[2]
 
 
 class DensityDeficitRHS(Equation):
@@ -93,6 +198,37 @@ class MirrorGhostDensity(Equation):
             i = d_orig[d_idx]
             d_rho[d_idx] = d_rho[i]
             d_theta[d_idx] = d_theta[i]
+
+
+class PhaseDensityShepard(Equation):
+    r"""**Smoothed reference density, where the interface between phases lies**
+
+    .. math::
+
+        \tilde\rho_a = \frac{\sum_b \rho^r_b W_{ab}/\Theta_b}{\sum_b W_{ab}/\Theta_b},
+
+    fluid sources (a Shepard mean, so a truncated kernel beside a wall keeps
+    ρ̃ = ρ^r inside one phase). The volume-form operators place the interface along
+    a pair where ρ̃ crosses the mean of the two phases' ρ^r
+    (:func:`mpsph.equations.pcg.interface_pair_density`).
+
+    Properties: ``d_rhos``, ``d_wsum`` (scratch), ``s_rhor``, ``s_theta``.
+    """
+
+    def initialize(self, d_idx, d_rhos, d_wsum):
+        d_rhos[d_idx] = 0.0
+        d_wsum[d_idx] = 0.0
+
+    def loop(self, d_idx, d_rhos, d_wsum, s_idx, s_rhor, s_theta, WIJ):
+        w = WIJ / s_theta[s_idx]
+        d_rhos[d_idx] += s_rhor[s_idx] * w
+        d_wsum[d_idx] += w
+
+    def post_loop(self, d_idx, d_rhos, d_wsum, d_rhor):
+        if d_wsum[d_idx] > 1e-300:
+            d_rhos[d_idx] /= d_wsum[d_idx]
+        else:
+            d_rhos[d_idx] = d_rhor[d_idx]
 
 
 class PredictorAccelerationReset(Equation):
@@ -145,11 +281,16 @@ class ProjectionPressureAcceleration(Equation):
         d_aw[d_idx] = 0.0
         d_p[d_idx] = d_ps[d_idx]
 
-    def loop(self, d_idx, d_au, d_av, d_aw, d_ps, d_rho, d_theta, s_idx, s_ps, s_m,
-             s_rho, s_theta, DWIJ):
+    def _get_helpers_(self):
+        return [interface_pair_density]
+
+    def loop(self, d_idx, d_au, d_av, d_aw, d_ps, d_rho, d_theta, d_rhor, d_rhos, s_idx,
+             s_ps, s_m, s_rho, s_theta, s_rhor, s_rhos, DWIJ):
         if self.volume_form == 1:
+            rs = 2.0 * interface_pair_density(d_rho[d_idx], s_rho[s_idx], d_rhor[d_idx],
+                                              s_rhor[s_idx], d_rhos[d_idx], s_rhos[s_idx])
             fac = -4.0 * (s_ps[s_idx] - d_ps[d_idx]) / (
-                (d_theta[d_idx] + s_theta[s_idx]) * (d_rho[d_idx] + s_rho[s_idx]))
+                (d_theta[d_idx] + s_theta[s_idx]) * rs)
         else:
             fac = -s_m[s_idx] / s_rho[s_idx] * (s_ps[s_idx] - d_ps[d_idx]) / d_rho[d_idx]
         d_au[d_idx] += fac * DWIJ[0]

@@ -5,6 +5,8 @@ References
 .. [Adami2012] S. Adami, X. Y. Hu, N. A. Adams, "A generalized wall boundary
    condition for smoothed particle hydrodynamics", J. Comput. Phys. 231 (2012) 7057.
 """
+from math import sqrt
+
 from pysph.sph.equation import Equation
 
 
@@ -69,74 +71,72 @@ class WallExtrapolationAdami(Equation):
         d_wg[d_idx] = 2.0 * d_w[d_idx] - d_wf[d_idx]
 
 
-class WallDensityShepard(Equation):
-    r"""**Wall density from the fluid beside it, at the wall's own Θ**
+class WallNormalVelocity(Equation):
+    r"""**The fluid's velocity normal to a fixed or sliding dummy wall, and its mirror**
 
     .. math::
 
-        \rho_w = \frac{\sum_f \rho_f W_{wf}}{\sum_f W_{wf}}, \qquad
-        m_w = \rho_w / \Theta_w ,
+        \tilde{\mathbf{u}}_w = \frac{\sum_f \mathbf{u}_f W_{wf}}{\sum_f W_{wf}},
+        \qquad \hat{\mathbf{n}}_w = \frac{\sum_f \nabla_w W_{wf}}
+        {|\sum_f \nabla_w W_{wf}|}, \qquad
+        \mathbf{u}^n_w = (\tilde{\mathbf{u}}_w\cdot\hat{\mathbf{n}}_w)\,
+        \hat{\mathbf{n}}_w, \qquad
+        \mathbf{u}^m_w = \tilde{\mathbf{u}}_w - 2\mathbf{u}^n_w ,
 
-    so that the wall's volume :math:`1/\Theta_w` stays geometric. A dummy particle
-    stands for the mirror image of the fluid beside it; with several phases in one
-    array (the two-layer ISPH) the pair weight 2/(ρ_a + ρ_w) of its pressure gradient
-    then treats a light particle's wall as light. A wall with no fluid within its
-    kernel keeps its previous density.
+    the normal n̂_w pointing into the fluid (the direction of the fluid's kernel mass
+    seen from the wall particle, exact for a plane wall with a full lattice beside
+    it), u^m_w the slip mirror image of the fluid's velocity (normal part reversed).
+    The wall itself does not move along its normal (fixed, or sliding like a lid):
+    its own velocity is left out, since at a corner the estimated normal is diagonal
+    and a sliding lid's velocity would leak into it (measured on the cavity at Re 100,
+    nx 25: centre-line r.m.s. error 1.5 % with (ũ − u_w)·n̂ or the no-slip mirror
+    2u_w − ũ, 0.52 % with these). Used by the ISPH projection's Neumann wall
+    (:class:`mpsph.equations.isph.WallNeumannDivergenceRHS`). Zero for a wall with
+    no fluid within its kernel.
 
-    Properties: ``d_rho``, ``d_m``, ``d_theta``, ``d_rhof``, ``d_wsum``, ``s_rho``.
+    Properties: ``d_unx, d_uny, d_unz``, ``d_umx, d_umy, d_umz``, ``d_wij``,
+    ``d_uf, d_vf, d_wf`` (scratch), ``d_gwx, d_gwy, d_gwz`` (scratch),
+    ``s_u, s_v, s_w``.
     """
 
-    def initialize(self, d_idx, d_rhof, d_wsum):
-        d_rhof[d_idx] = 0.0
-        d_wsum[d_idx] = 0.0
-
-    def loop(self, d_idx, d_rhof, d_wsum, s_idx, s_rho, WIJ):
-        d_rhof[d_idx] += s_rho[s_idx] * WIJ
-        d_wsum[d_idx] += WIJ
-
-    def post_loop(self, d_idx, d_rho, d_m, d_theta, d_rhof, d_wsum):
-        if d_wsum[d_idx] > 1e-12:
-            d_rho[d_idx] = d_rhof[d_idx] / d_wsum[d_idx]
-            d_m[d_idx] = d_rho[d_idx] / d_theta[d_idx]
-
-
-class WallProjectionPressure(Equation):
-    r"""**Wall value of the projection's pressure**, Eq. (27) of [Adami2012]_ applied
-    to the PPE's solution ``ps``:
-
-    .. math::
-
-        p^s_w = \frac{\sum_f (p^s_f + \rho_f\,\mathbf{g}\cdot\mathbf{r}_{wf}) W_{wf}}
-                     {\sum_f W_{wf}} .
-
-    The projection's pressure gradient then takes wall sources too: without them a
-    particle beside a wall sums a truncated kernel and under gravity feels less than
-    its hydrostatic support (measured: the heavy layer's first column beside a side
-    wall of the tank at rest sank at 0.025 √(gH)). A wall out of reach keeps its value.
-
-    Parameters
-    ----------
-    gx, gy, gz : float
-        Body acceleration of the fluid.
-
-    Properties: ``d_ps``, ``d_wij``, ``s_ps``, ``s_rho``.
-    """
-
-    def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
-        self.gx = gx
-        self.gy = gy
-        self.gz = gz
-        super().__init__(dest, sources)
-
-    def initialize(self, d_idx, d_ps, d_wij):
-        d_ps[d_idx] = 0.0
+    def initialize(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz):
         d_wij[d_idx] = 0.0
+        d_uf[d_idx] = 0.0
+        d_vf[d_idx] = 0.0
+        d_wf[d_idx] = 0.0
+        d_gwx[d_idx] = 0.0
+        d_gwy[d_idx] = 0.0
+        d_gwz[d_idx] = 0.0
 
-    def loop(self, d_idx, d_ps, d_wij, s_idx, s_ps, s_rho, WIJ, XIJ):
-        gdotr = self.gx * XIJ[0] + self.gy * XIJ[1] + self.gz * XIJ[2]
-        d_ps[d_idx] += (s_ps[s_idx] + s_rho[s_idx] * gdotr) * WIJ
+    def loop(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz, s_idx, s_u, s_v,
+             s_w, WIJ, DWIJ):
         d_wij[d_idx] += WIJ
+        d_uf[d_idx] += s_u[s_idx] * WIJ
+        d_vf[d_idx] += s_v[s_idx] * WIJ
+        d_wf[d_idx] += s_w[s_idx] * WIJ
+        d_gwx[d_idx] += DWIJ[0]
+        d_gwy[d_idx] += DWIJ[1]
+        d_gwz[d_idx] += DWIJ[2]
 
-    def post_loop(self, d_idx, d_ps, d_wij):
-        if d_wij[d_idx] > 1e-12:
-            d_ps[d_idx] /= d_wij[d_idx]
+    def post_loop(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz, d_unx, d_uny,
+                  d_unz, d_umx, d_umy, d_umz):
+        d_unx[d_idx] = 0.0
+        d_uny[d_idx] = 0.0
+        d_unz[d_idx] = 0.0
+        d_umx[d_idx] = 0.0
+        d_umy[d_idx] = 0.0
+        d_umz[d_idx] = 0.0
+        g = (d_gwx[d_idx] * d_gwx[d_idx] + d_gwy[d_idx] * d_gwy[d_idx]
+             + d_gwz[d_idx] * d_gwz[d_idx])
+        if d_wij[d_idx] > 1e-12 and g > 1e-300:
+            g = 1.0 / sqrt(g)
+            nx = d_gwx[d_idx] * g
+            ny = d_gwy[d_idx] * g
+            nz = d_gwz[d_idx] * g
+            un = (d_uf[d_idx] * nx + d_vf[d_idx] * ny + d_wf[d_idx] * nz) / d_wij[d_idx]
+            d_unx[d_idx] = un * nx
+            d_uny[d_idx] = un * ny
+            d_unz[d_idx] = un * nz
+            d_umx[d_idx] = d_uf[d_idx] / d_wij[d_idx] - 2.0 * un * nx
+            d_umy[d_idx] = d_vf[d_idx] / d_wij[d_idx] - 2.0 * un * ny
+            d_umz[d_idx] = d_wf[d_idx] / d_wij[d_idx] - 2.0 * un * nz

@@ -39,15 +39,15 @@ from mpsph.equations.heat import (ThermalDilatationRHS, ThermalReferenceDensity,
                                   WallTemperatureDirichlet)
 from mpsph.equations.isph import (
     DensityCorrectionDisplacement, DensityDeficitRHS, MirrorGhostDensity,
-    PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS)
+    PhaseDensityShepard, PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
+    WallNeumannDivergenceRHS, WallNeumannPressureGradient)
 from mpsph.equations.pcg import (CG_SIZE, MirrorGhostCopy, PPEMeanFreeRHS,
                                  PPEOperatorProduct, PPEStart, PPEUpdateDirection,
                                  PPEUpdateSolution)
 from mpsph.equations.shifting import FickianShiftDisplacement, ShiftTaylorCorrection
 from mpsph.equations.momentum import (
     BodyAcceleration, ViscousForceHarmonicMean, ViscousForceWallNoSlip)
-from mpsph.equations.walls import (WallDensityShepard, WallExtrapolationAdami,
-                                   WallProjectionPressure)
+from mpsph.equations.walls import WallExtrapolationAdami, WallNormalVelocity
 from mpsph.schemes import register_scheme
 from mpsph.schemes.base import MpsphScheme
 from mpsph.schemes.components.heat import ThermalModel
@@ -365,10 +365,14 @@ class ISPHProjectionScheme(MpsphScheme):
         """Whether ghosts (mirror or periodic) copy their original's values."""
         return self.wall_model == 'ghost' or bool(self.periodic)
 
-    def hydrostatic_walls(self):
-        """Whether the walls carry the projection's pressure into its gradient: dummy
-        walls under a body force (gravity not folded into the pressure by a thermal
-        model), where a truncated kernel beside a wall misses the hydrostatic support."""
+    def neumann_walls(self):
+        """Whether the dummy walls enter the projection as Neumann walls
+        (:class:`mpsph.equations.isph.WallNeumannDivergenceRHS`): under a body force
+        that the pressure carries (gravity not folded into it by a thermal model).
+        Elsewhere the walls' velocity is a source of the divergence alone (the
+        cavities' recorded form; measured with the Neumann walls: the cavity at Re 100,
+        nx 25, 0.52 % off Ghia's centre lines against 0.92 %, but the heated cavity's
+        Nu at nx 20 7.3 % against 2.7 %)."""
         return bool(self.walls) and self.thermal is None and any(self.gravity)
 
     def predictor_equations(self):
@@ -376,13 +380,16 @@ class ISPHProjectionScheme(MpsphScheme):
         f, walls = self.fluid, self.walls
         gx, gy, gz = self.gravity
         groups = self._density_groups()
+        if self.phases is not None:
+            # read in the projection, after the domain update has copied it to ghosts
+            groups.append(Group(equations=[PhaseDensityShepard(dest=f, sources=[f])]))
         if walls:
             eqs = [WallExtrapolationAdami(dest=w, sources=[f], gx=gx, gy=gy, gz=gz)
                    for w in walls]
-            if self.phases is not None:
-                # the wall's ρ weights the gradient's pair: the fluid's beside it
-                eqs += [WallDensityShepard(dest=w, sources=[f]) for w in walls]
             groups.append(Group(equations=eqs))
+            if self.neumann_walls():
+                groups.append(Group(equations=[WallNormalVelocity(dest=w, sources=[f])
+                                               for w in walls]))
             if self.thermal is not None and self.thermal.heated_walls:
                 groups.append(Group(equations=[
                     WallTemperatureDirichlet(dest=w, sources=[f])
@@ -402,21 +409,21 @@ class ISPHProjectionScheme(MpsphScheme):
     def get_equations(self):
         f, walls = self.fluid, self.walls
         stages = [self.predictor_equations()]
-        rhs = [VelocityDivergenceRHS(dest=f, sources=[f] + walls)]
+        neumann = self.neumann_walls()
+        gx, gy, gz = self.gravity
+        rhs = [VelocityDivergenceRHS(dest=f, sources=[f] if neumann else [f] + walls)]
+        if neumann:
+            rhs.append(WallNeumannDivergenceRHS(dest=f, sources=walls, gx=gx, gy=gy, gz=gz))
         th = self.thermal
         if th is not None and not th.boussinesq:
             rhs.append(ThermalDilatationRHS(dest=f, sources=None, beta=th.beta, T0=th.T0))
         projection = self._ppe_groups(rhs)
-        gradient_sources = [f]
-        if self.hydrostatic_walls():
-            gx, gy, gz = self.gravity
-            projection.append(Group(equations=[
-                WallProjectionPressure(dest=w, sources=[f], gx=gx, gy=gy, gz=gz)
-                for w in walls]))
-            gradient_sources += walls
-        projection.append(Group(equations=[
-            ProjectionPressureAcceleration(dest=f, sources=gradient_sources,
-                                           volume_form=self.volume_form)]))
+        gradient = [ProjectionPressureAcceleration(dest=f, sources=[f],
+                                                   volume_form=self.volume_form)]
+        if neumann:
+            gradient.append(WallNeumannPressureGradient(dest=f, sources=walls, gx=gx, gy=gy,
+                                                        gz=gz))
+        projection.append(Group(equations=gradient))
         stages.append(projection)
         dens = []
         if self.correction == 'double':

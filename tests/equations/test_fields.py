@@ -157,30 +157,3 @@ def test_density_weighted_pressure_equals_theta_form_at_equal_density():
         out.append(pa.au.copy())
     assert np.allclose(out[0], out[1], rtol=1e-12, atol=1e-12)
 
-
-def test_a_wall_takes_the_density_of_the_fluid_beside_it():
-    """Dummy walls under a heavy layer and over a light one: each wall particle's ρ is
-    the Shepard mean of its fluid neighbours' (heavy below, light above, their blend at
-    the side), its volume 1/Θ_w stays geometric, and a wall out of reach keeps its ρ."""
-    from mpsph.equations.walls import WallDensityShepard
-    n, dx = 20, 1.0 / 20
-    x, y = lattice(n, dx)
-    heavy = fluid_array('heavy', x[y < 0.5], y[y < 0.5], dx, rho=1000.0)
-    light = fluid_array('light', x[y >= 0.5], y[y >= 0.5], dx, rho=1.0)
-    xw = np.concatenate([np.arange(0.5, n) * dx] * 2 + [[-5.0]])
-    yw = np.concatenate([np.full(n, -0.5 * dx), np.full(n, 1.0 + 0.5 * dx), [0.5]])
-    wall = fluid_array('wall', xw, yw, dx, rho=7.0)
-    theta0 = wall.theta.copy()
-    evaluate([heavy, light, wall], [Group(equations=[
-        WallDensityShepard(dest='wall', sources=['heavy', 'light'])], real=False)], WQ)
-    bottom, top = slice(0, n), slice(n, 2 * n)
-    assert np.allclose(wall.rho[bottom], 1000.0, rtol=1e-12)
-    assert np.allclose(wall.rho[top], 1.0, rtol=1e-12)
-    assert wall.rho[-1] == 7.0
-    assert np.allclose(wall.rho / wall.m, theta0, rtol=1e-14)
-    # beside both layers: between the two, weighted by the kernel
-    side = fluid_array('side', [-0.5 * dx], [0.5], dx, rho=7.0)
-    evaluate([heavy, light, side], [Group(equations=[
-        WallDensityShepard(dest='side', sources=['heavy', 'light'])], real=False)], WQ)
-    assert 1.0 < side.rho[0] < 1000.0
-    assert side.rho[0] == pytest.approx(0.5 * 1001.0, rel=0.05)

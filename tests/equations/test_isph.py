@@ -244,11 +244,13 @@ class SetHydrostaticGuess(Equation):
         d_ps[d_idx] = d_pex[d_idx]
 
 
-def layered(volume_form, ratio=1000.0, n=30):
+def layered(volume_form, ratio=1000.0, n=30, place_interface=True):
     """Two layers (ρ 1 below y = 1/2, 1/ratio above) on a lattice periodic in x, their
     hydrostatic pressure under g = 1 (slope ρ_k): the PPE residual b − K p with b = 0
-    (−∇·(∇p/ρ), zero for the exact field) and the projection's −∇p/ρ (+1 ŷ exactly)."""
-    from mpsph.equations.isph import ProjectionPressureAcceleration
+    (−∇·(∇p/ρ), zero for the exact field) and the projection's −∇p/ρ (+1 ŷ exactly).
+    Without ``place_interface`` the smoothed density ρ̃ is not computed, and every
+    pair across the interface takes the mean of the two densities."""
+    from mpsph.equations.isph import PhaseDensityShepard, ProjectionPressureAcceleration
     from mpsph.equations.pcg import PPEMeanFreeRHS, PPEStart
     from mpsph.schemes.phase import Phase
     dx = 1.0 / n
@@ -259,6 +261,13 @@ def layered(volume_form, ratio=1000.0, n=30):
     pa = s.make_fluid_array(x=x, y=y, phase=k)
     pa.add_property('pex')
     pa.pex[:] = np.where(y < 0.5, 0.5 / ratio + (0.5 - y), (1.0 - y) / ratio)
+    domain = DomainManager(xmin=0, xmax=1, periodic_in_x=True)
+    groups = s._density_groups()
+    if place_interface:
+        groups.append(Group(equations=[PhaseDensityShepard(dest='fluid',
+                                                           sources=['fluid'])]))
+    # a fresh evaluator: the periodic ghosts copy ρ̃ (as the integrator's domain update)
+    evaluate([pa], groups, s.get_kernel(), domain=domain)
     groups = s._density_groups() + [
         Group(equations=[SetHydrostaticGuess(dest='fluid', sources=None)], real=False),
         Group(equations=[PPEMeanFreeRHS(dest='fluid', sources=None)]),
@@ -267,7 +276,7 @@ def layered(volume_form, ratio=1000.0, n=30):
         Group(equations=[ProjectionPressureAcceleration(dest='fluid', sources=['fluid'],
                                                         volume_form=volume_form)])]
     evaluate([pa], groups, s.get_kernel(),
-             domain=DomainManager(xmin=0, xmax=1, periodic_in_x=True))
+             domain=domain)
     real = pa.tag == 0
     inner = real & (pa.y > 0.2) & (pa.y < 0.8)
     return s, pa, inner
@@ -291,18 +300,117 @@ def test_the_volume_form_operator_is_symmetric_for_unequal_masses():
 def test_the_volume_form_holds_a_layered_hydrostatic_field():
     """The exact hydrostatic pressure of two layers at 1000:1: the volume form's −∇p/ρ
     is g to the kernel's lattice moment in the bulk (6.8e-4 g, measured) and within
-    3.8 % of g on the two rows each side of the interface; its PPE residual there is
-    2 % of D p. The mass form drives the first light row at 269 g (measured)."""
-    s, pa, inner = layered(1)
-    n = int(np.sum(pa.tag == 0))
-    inner = inner[:n]
-    y, av, au = pa.y[:n], pa.av[:n], pa.au[:n]
-    bulk = inner & (np.abs(y - 0.5) > 3 * s.h)
-    assert np.abs(av[bulk] - 1.0).max() < 2e-3
-    assert np.abs(av[inner] - 1.0).max() < 0.1
-    assert np.abs(au[inner]).max() < 1e-5
-    residual = np.abs(pa.rr[:n][inner]) / np.abs(pa.diagk[:n][inner] * pa.pex[:n][inner])
-    assert residual.max() < 0.05
+    2.3 % of g on the two rows each side of the interface, where the pairs across it
+    take the density along the segment (3.8 % with the mean of the two, measured);
+    its PPE residual there is 2 % of D p. The mass form drives the first light row at
+    269 g (measured)."""
+    worst = {}
+    for place in (True, False):
+        s, pa, inner = layered(1, place_interface=place)
+        n = int(np.sum(pa.tag == 0))
+        inner = inner[:n]
+        y, av, au = pa.y[:n], pa.av[:n], pa.au[:n]
+        bulk = inner & (np.abs(y - 0.5) > 3 * s.h)
+        assert np.abs(av[bulk] - 1.0).max() < 2e-3
+        assert np.abs(au[inner]).max() < 1e-5
+        worst[place] = np.abs(av[inner] - 1.0).max()
+        residual = np.abs(pa.rr[:n][inner]) / np.abs(pa.diagk[:n][inner] * pa.pex[:n][inner])
+        assert residual.max() < 0.05
+    assert worst[True] < 0.03 < worst[False] < 0.05, worst
     s, pa, inner = layered(0)
     n = int(np.sum(pa.tag == 0))
     assert np.abs(pa.av[:n][inner[:n]] - 1.0).max() > 100.0
+
+
+def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01):
+    """The tank's channel: two layers (ρ 1 below y = 1/2, 1/ratio above) between dummy
+    walls at y = 0 and 1, periodic in x, gravity −g ŷ, viscosities μ and μ/100; the
+    scheme and a function that
+    runs the predictor's equations and the projection on u* = u + δt a* (the
+    integrator's stage 0, the domain update and stage 1, positions fixed)."""
+    from pysph.tools.sph_evaluator import SPHEvaluator
+    from mpsph.schemes.phase import Phase
+    from tests.helpers import add_used_props
+    dx, width = 1.0 / n, 12.0 / n
+    s = ISPHProjectionScheme(fluid='fluid', walls=['wall'], dim=2)
+    s.configure(dx=dx, gravity=(0, -g, 0), periodic=True, phases=[
+        Phase('heavy', 1.0, mu, 1.0), Phase('light', 1.0 / ratio, mu / 100, 1.0)])
+    x, y = np.mgrid[dx / 2:width:dx, dx / 2 - 4 * dx:1 + 4 * dx:dx]
+    x, y = x.ravel(), y.ravel()
+    inside = (y > 0) & (y < 1)
+    pa = s.make_fluid_array(x=x[inside], y=y[inside], phase=np.where(y[inside] < 0.5, 0, 1))
+    wall = s.make_wall_array('wall', x=x[~inside], y=y[~inside])
+    predictor, projection = [name_groups(list(g), 'walled')
+                             for g in s.get_equations().groups[:2]]
+    arrays = [pa, wall]
+    add_used_props(arrays, predictor + projection)
+    domain = DomainManager(xmin=0, xmax=width, periodic_in_x=True)
+    evs = [SPHEvaluator(arrays, g, dim=2, kernel=s.get_kernel(), domain_manager=domain)
+           for g in (predictor, projection)]
+
+    def real(name):
+        return pa.get_carray(name).get_npy_array()[pa.get_carray('tag').get_npy_array() == 0]
+
+    def step(field):
+        """One step from the velocity field(x, y) -> (u, v): y, v* and (uⁿ⁺¹, vⁿ⁺¹) of
+        the real particles."""
+        evs[0].update()
+        xa, ya = (pa.get_carray(k).get_npy_array() for k in ('x', 'y'))
+        ua, va = field(xa % width, ya)
+        pa.get_carray('u').get_npy_array()[:] = ua
+        pa.get_carray('v').get_npy_array()[:] = va
+        pa.get_carray('p').get_npy_array()[:] = 0.0
+        evs[0].evaluate(t=0.0, dt=dt)
+        tag = pa.get_carray('tag').get_npy_array() == 0
+        ustar, vstar = real('u') + dt * real('au'), real('v') + dt * real('av')
+        pa.get_carray('u').get_npy_array()[tag] = ustar
+        pa.get_carray('v').get_npy_array()[tag] = vstar
+        evs[1].update()                     # the ghosts take u*
+        evs[1].evaluate(t=0.0, dt=dt)
+        return real('y'), vstar, (real('u') + dt * real('au'), real('v') + dt * real('av'))
+
+    def on_lattice(u, v):
+        """The field of the real particles' values (u, v), as a field(x, y)."""
+        ix = np.round(real('x') / dx - 0.5).astype(int)
+        iy = np.round(real('y') / dx - 0.5).astype(int)
+        grid = np.zeros((2, ix.max() + 1, iy.max() + 1))
+        grid[:, ix, iy] = u, v
+
+        def field(x, y):
+            i = np.round(x / dx - 0.5).astype(int) % grid.shape[1]
+            return grid[:, i, np.round(y / dx - 0.5).astype(int)]
+        return field
+    step.on_lattice = on_lattice
+    return s, step
+
+
+def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
+    """Dummy walls in the projection as Neumann walls (the hydrostatic flux in K's own
+    form, the slip mirror velocity in the divergence, the normal velocity's push in
+    the gradient): from rest, one step leaves the 1000:1 layers at 3.0 % of g δt on
+    the interface rows and 0.07 % elsewhere (measured); a uniform velocity into the
+    walls (ratio 1, with g δt) is removed to 1.3 % r.m.s., 2 % at most, by one
+    projection (measured; the walls' own velocity in the divergence, half the
+    flux, left 55 %); a random field does not grow under repeated projections
+    (measured: its r.m.s. falls from 1.32 to 1.10 in 60; with the normal velocity's
+    flux in K's form instead, it grew 4 % a step)."""
+    dt = 0.0125
+    s, step = walled_channel(1000.0, dt=dt)
+    y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 0.0 * y))
+    assert np.abs(vstar + dt).max() < 1e-12            # u* = g δt
+    near = np.abs(y - 0.5) < 2 * s.dx
+    assert np.abs(v[~near]).max() < 2e-3 * dt, np.abs(v[~near]).max() / dt
+    assert np.abs(v[near]).max() < 0.045 * dt, np.abs(v[near]).max() / dt
+    s, step = walled_channel(1.0, dt=dt, mu=0.0)
+    y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 1.0 + 0.0 * y))
+    assert np.abs(vstar - (1.0 - dt)).max() < 1e-12
+    assert np.sqrt(np.mean(v * v)) < 0.03 and np.abs(v).max() < 0.05, np.abs(v).max()
+    rng = np.random.default_rng(0)
+    n = y.size
+    field = step.on_lattice(rng.normal(size=n), rng.normal(size=n))
+    norms = []
+    for _ in range(40):
+        y, vstar, (u, v) = step(field)
+        norms.append(np.sqrt(np.mean(u * u + v * v)))
+        field = step.on_lattice(u, v)
+    assert norms[-1] < norms[0], norms
