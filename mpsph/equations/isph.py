@@ -54,7 +54,7 @@ class WallNeumannDivergenceRHS(Equation):
 
     A wall particle w seen from fluid particle a stands for the mirror image of a,
     with a's density, the slip mirror velocity u^m_w (normal part reversed,
-    :class:`mpsph.equations.walls.WallNormalVelocity`) and, under the body force g,
+    :class:`mpsph.equations.walls.WallMirrorVelocity`) and, under the body force g,
     the hydrostatic wall pressure p_w^{(a)} = p_a + ρ_a g·(r_w − r_a) (the wall's
     n·∇p = ρ g·n). That pressure's pair term in K, c_aw (p_a − p_w), is known and
     moves to the right-hand side; the velocity source drops the g δt that it carries:
@@ -75,12 +75,13 @@ class WallNeumannDivergenceRHS(Equation):
     (``tests/equations/test_isph.py``): the walls' own velocity in the divergence
     carries half the flux of a normal velocity (the SPH derivative of the jump
     falls half on each side) and one projection of a uniform velocity into the
-    walls left 55 % of it; the mirror velocity and the gradient's wall term leave
-    1.3 %. The layered tank at rest kept a steady sink of ~0.8 g δt without the
-    hydrostatic wall. Putting the normal velocity's flux in K's form instead of the
-    mirror source made the projection amplify a random field near the walls
-    (4 % a step, measured), so the velocity enters only through the divergence.
-    mpsph's form (the mirror walls of Adami et al. 2012 applied to the PPE).
+    walls left 55 % of it in the bulk; the mirror velocity leaves 1 % (half of it
+    on the first row beside the wall, removed over the next steps). The layered
+    tank at rest kept a steady sink of ~0.8 g δt without the hydrostatic wall.
+    Putting the normal velocity's flux in K's form instead of the mirror source
+    made repeated projections amplify a random field near the walls (4 % a step,
+    measured). mpsph's form (the mirror walls of Adami et al. 2012 applied to the
+    PPE).
 
     Parameters
     ----------
@@ -110,21 +111,22 @@ class WallNeumannDivergenceRHS(Equation):
 
 
 class WallNeumannPressureGradient(Equation):
-    r"""**Dummy walls in the projection's pressure gradient: the same Neumann wall**
+    r"""**Dummy walls in the projection's pressure gradient: the hydrostatic wall**
 
-    The wall pressure of :class:`WallNeumannDivergenceRHS` with the push that stops
-    the fluid's normal velocity u^n_w (:class:`mpsph.equations.walls.
-    WallNormalVelocity`) in one step, p_w − p_a = −ρ_a q_w·r_aw; the volume-form pair
-    of :class:`ProjectionPressureAcceleration` at ρ_w = ρ_a gives
+    The wall pressure of :class:`WallNeumannDivergenceRHS`, p_w − p_a = −ρ_a g·r_aw,
+    in the volume-form pair of :class:`ProjectionPressureAcceleration` at ρ_w = ρ_a:
 
     .. math::
 
-        \mathbf{a}_a \mathrel{+}= \sum_w \frac{2\,\mathbf{q}_w\cdot\mathbf{r}_{aw}}
+        \mathbf{a}_a \mathrel{+}= \sum_w \frac{2\,\mathbf{g}\cdot\mathbf{r}_{aw}}
         {\Theta_a + \Theta_w}\nabla_a W_{aw},
-        \qquad \mathbf{q}_w = \mathbf{g} + \mathbf{u}^n_w/\delta t,
 
-    a particle's hydrostatic support from the wall, whatever its density, and the
-    push that stops it going through the wall. Put it in the group of
+    a particle's hydrostatic support from the wall, whatever its density (without a
+    wall term the heavy layer's column beside a side wall sank at 0.025 √(gH),
+    measured). The fluid's normal velocity is left to the divergence's mirror
+    source: a push ρ u^n/δt here as well removed a uniform flow into the walls
+    from the first rows too, but made repeated projections of an inviscid random
+    field grow (0.3 % a step on the tank's channel, measured). Put it in the group of
     :class:`ProjectionPressureAcceleration` (which zeroes the accelerations), wall
     sources.
 
@@ -133,7 +135,7 @@ class WallNeumannPressureGradient(Equation):
     gx, gy, gz : float
         Body acceleration of the fluid (as for the right-hand side).
 
-    Properties: ``d_au, d_av, d_aw``, ``d_theta``, ``s_theta``, ``s_unx, s_uny, s_unz``.
+    Properties: ``d_au, d_av, d_aw``, ``d_theta``, ``s_theta``.
     """
 
     def __init__(self, dest, sources, gx=0.0, gy=0.0, gz=0.0):
@@ -142,11 +144,9 @@ class WallNeumannPressureGradient(Equation):
         self.gz = gz
         super().__init__(dest, sources)
 
-    def loop(self, d_idx, d_au, d_av, d_aw, d_theta, s_idx, s_theta, s_unx, s_uny, s_unz,
-             XIJ, DWIJ, dt):
-        qr = ((self.gx + s_unx[s_idx] / dt) * XIJ[0] + (self.gy + s_uny[s_idx] / dt) * XIJ[1]
-              + (self.gz + s_unz[s_idx] / dt) * XIJ[2])
-        fac = 2.0 * qr / (d_theta[d_idx] + s_theta[s_idx])
+    def loop(self, d_idx, d_au, d_av, d_aw, d_theta, s_idx, s_theta, XIJ, DWIJ):
+        gdr = self.gx * XIJ[0] + self.gy * XIJ[1] + self.gz * XIJ[2]
+        fac = 2.0 * gdr / (d_theta[d_idx] + s_theta[s_idx])
         d_au[d_idx] += fac * DWIJ[0]
         d_av[d_idx] += fac * DWIJ[1]
         d_aw[d_idx] += fac * DWIJ[2]

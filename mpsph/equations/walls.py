@@ -71,32 +71,30 @@ class WallExtrapolationAdami(Equation):
         d_wg[d_idx] = 2.0 * d_w[d_idx] - d_wf[d_idx]
 
 
-class WallNormalVelocity(Equation):
-    r"""**The fluid's velocity normal to a fixed or sliding dummy wall, and its mirror**
+class WallMirrorVelocity(Equation):
+    r"""**The slip mirror image of the fluid's velocity at a fixed or sliding dummy wall**
 
     .. math::
 
         \tilde{\mathbf{u}}_w = \frac{\sum_f \mathbf{u}_f W_{wf}}{\sum_f W_{wf}},
         \qquad \hat{\mathbf{n}}_w = \frac{\sum_f \nabla_w W_{wf}}
         {|\sum_f \nabla_w W_{wf}|}, \qquad
-        \mathbf{u}^n_w = (\tilde{\mathbf{u}}_w\cdot\hat{\mathbf{n}}_w)\,
-        \hat{\mathbf{n}}_w, \qquad
-        \mathbf{u}^m_w = \tilde{\mathbf{u}}_w - 2\mathbf{u}^n_w ,
+        \mathbf{u}^m_w = \tilde{\mathbf{u}}_w
+        - 2(\tilde{\mathbf{u}}_w\cdot\hat{\mathbf{n}}_w)\,\hat{\mathbf{n}}_w ,
 
     the normal n̂_w pointing into the fluid (the direction of the fluid's kernel mass
     seen from the wall particle, exact for a plane wall with a full lattice beside
-    it), u^m_w the slip mirror image of the fluid's velocity (normal part reversed).
-    The wall itself does not move along its normal (fixed, or sliding like a lid):
-    its own velocity is left out, since at a corner the estimated normal is diagonal
-    and a sliding lid's velocity would leak into it (measured on the cavity at Re 100,
-    nx 25: centre-line r.m.s. error 1.5 % with (ũ − u_w)·n̂ or the no-slip mirror
-    2u_w − ũ, 0.52 % with these). Used by the ISPH projection's Neumann wall
-    (:class:`mpsph.equations.isph.WallNeumannDivergenceRHS`). Zero for a wall with
-    no fluid within its kernel.
+    it): the Shepard velocity with its normal part reversed. The wall itself does
+    not move along its normal (fixed, or sliding like a lid): its own velocity is
+    left out, since at a corner the estimated normal is diagonal and a sliding lid's
+    velocity would leak into it (measured on the cavity at Re 100, nx 25: centre-line
+    r.m.s. error 1.5 % with (ũ − u_w)·n̂ or the no-slip mirror 2u_w − ũ, 0.52 % with
+    this). Used by the ISPH projection's Neumann wall
+    (:class:`mpsph.equations.isph.WallNeumannDivergenceRHS`); a wall with no fluid
+    within its kernel keeps u^m = 0.
 
-    Properties: ``d_unx, d_uny, d_unz``, ``d_umx, d_umy, d_umz``, ``d_wij``,
-    ``d_uf, d_vf, d_wf`` (scratch), ``d_gwx, d_gwy, d_gwz`` (scratch),
-    ``s_u, s_v, s_w``.
+    Properties: ``d_umx, d_umy, d_umz``, ``d_wij``, ``d_uf, d_vf, d_wf`` (scratch),
+    ``d_gwx, d_gwy, d_gwz`` (scratch), ``s_u, s_v, s_w``.
     """
 
     def initialize(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz):
@@ -118,11 +116,8 @@ class WallNormalVelocity(Equation):
         d_gwy[d_idx] += DWIJ[1]
         d_gwz[d_idx] += DWIJ[2]
 
-    def post_loop(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz, d_unx, d_uny,
-                  d_unz, d_umx, d_umy, d_umz):
-        d_unx[d_idx] = 0.0
-        d_uny[d_idx] = 0.0
-        d_unz[d_idx] = 0.0
+    def post_loop(self, d_idx, d_wij, d_uf, d_vf, d_wf, d_gwx, d_gwy, d_gwz, d_umx, d_umy,
+                  d_umz):
         d_umx[d_idx] = 0.0
         d_umy[d_idx] = 0.0
         d_umz[d_idx] = 0.0
@@ -133,10 +128,10 @@ class WallNormalVelocity(Equation):
             nx = d_gwx[d_idx] * g
             ny = d_gwy[d_idx] * g
             nz = d_gwz[d_idx] * g
-            un = (d_uf[d_idx] * nx + d_vf[d_idx] * ny + d_wf[d_idx] * nz) / d_wij[d_idx]
-            d_unx[d_idx] = un * nx
-            d_uny[d_idx] = un * ny
-            d_unz[d_idx] = un * nz
-            d_umx[d_idx] = d_uf[d_idx] / d_wij[d_idx] - 2.0 * un * nx
-            d_umy[d_idx] = d_vf[d_idx] / d_wij[d_idx] - 2.0 * un * ny
-            d_umz[d_idx] = d_wf[d_idx] / d_wij[d_idx] - 2.0 * un * nz
+            ux = d_uf[d_idx] / d_wij[d_idx]
+            uy = d_vf[d_idx] / d_wij[d_idx]
+            uz = d_wf[d_idx] / d_wij[d_idx]
+            un = ux * nx + uy * ny + uz * nz
+            d_umx[d_idx] = ux - 2.0 * un * nx
+            d_umy[d_idx] = uy - 2.0 * un * ny
+            d_umz[d_idx] = uz - 2.0 * un * nz

@@ -47,7 +47,7 @@ from mpsph.equations.pcg import (CG_SIZE, MirrorGhostCopy, PPEMeanFreeRHS,
 from mpsph.equations.shifting import FickianShiftDisplacement, ShiftTaylorCorrection
 from mpsph.equations.momentum import (
     BodyAcceleration, ViscousForceHarmonicMean, ViscousForceWallNoSlip)
-from mpsph.equations.walls import WallExtrapolationAdami, WallNormalVelocity
+from mpsph.equations.walls import WallExtrapolationAdami, WallMirrorVelocity
 from mpsph.schemes import register_scheme
 from mpsph.schemes.base import MpsphScheme
 from mpsph.schemes.components.heat import ThermalModel
@@ -388,7 +388,7 @@ class ISPHProjectionScheme(MpsphScheme):
                    for w in walls]
             groups.append(Group(equations=eqs))
             if self.neumann_walls():
-                groups.append(Group(equations=[WallNormalVelocity(dest=w, sources=[f])
+                groups.append(Group(equations=[WallMirrorVelocity(dest=w, sources=[f])
                                                for w in walls]))
             if self.thermal is not None and self.thermal.heated_walls:
                 groups.append(Group(equations=[

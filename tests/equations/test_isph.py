@@ -386,14 +386,14 @@ def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01):
 
 def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
     """Dummy walls in the projection as Neumann walls (the hydrostatic flux in K's own
-    form, the slip mirror velocity in the divergence, the normal velocity's push in
-    the gradient): from rest, one step leaves the 1000:1 layers at 3.0 % of g δt on
-    the interface rows and 0.07 % elsewhere (measured); a uniform velocity into the
-    walls (ratio 1, with g δt) is removed to 1.3 % r.m.s., 2 % at most, by one
-    projection (measured; the walls' own velocity in the divergence, half the
-    flux, left 55 %); a random field does not grow under repeated projections
-    (measured: its r.m.s. falls from 1.32 to 1.10 in 60; with the normal velocity's
-    flux in K's form instead, it grew 4 % a step)."""
+    form and in the gradient, the slip mirror velocity in the divergence): from rest,
+    one step leaves the 1000:1 layers at 3.0 % of g δt on the interface rows and
+    0.07 % elsewhere (measured); a uniform velocity into the walls (ratio 1, with
+    g δt) is removed to 1 % beyond the first rows by one projection (measured; the
+    walls' own velocity in the divergence, half the flux, left 55 %); an inviscid
+    random field does not grow under repeated projections (measured: r.m.s. 1.33,
+    1.10 after 100, 1.085 after 200; with a wall push ρu^n/δt in the gradient as
+    well an inviscid field grew 0.3 % a step)."""
     dt = 0.0125
     s, step = walled_channel(1000.0, dt=dt)
     y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 0.0 * y))
@@ -404,13 +404,16 @@ def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
     s, step = walled_channel(1.0, dt=dt, mu=0.0)
     y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 1.0 + 0.0 * y))
     assert np.abs(vstar - (1.0 - dt)).max() < 1e-12
-    assert np.sqrt(np.mean(v * v)) < 0.03 and np.abs(v).max() < 0.05, np.abs(v).max()
+    bulk = (y > 2.5 * s.dx) & (y < 1 - 2.5 * s.dx)
+    assert np.abs(v[bulk]).max() < 0.03, np.abs(v[bulk]).max()
+    assert np.abs(v).max() < 0.6, np.abs(v).max()
+    s, step = walled_channel(1.0, dt=dt, mu=0.0)
     rng = np.random.default_rng(0)
     n = y.size
     field = step.on_lattice(rng.normal(size=n), rng.normal(size=n))
     norms = []
-    for _ in range(40):
+    for _ in range(200):
         y, vstar, (u, v) = step(field)
         norms.append(np.sqrt(np.mean(u * u + v * v)))
         field = step.on_lattice(u, v)
-    assert norms[-1] < norms[0], norms
+    assert norms[-1] < 0.85 * norms[0] and norms[-1] <= norms[99], norms[::20]
