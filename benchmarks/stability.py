@@ -21,6 +21,10 @@ Every point is classified by numbers:
 ``noise``: tank at rest, pressure noise rms(p − p_hydrostatic)/(ρ1 g H) and
 max|u|/√(gH), continuity with δ = 0.1 against δ = 0, summation for reference.
 
+``isph_tank``: the two-layer ISPH tank at rest (``--scheme isph``) over density ratio ×
+H/Δx × t_end, μ ratio 100 (and 1 at ratio 1): max|u|/√(gH) over the run and at its
+end, pressure noise, mixing, cost.
+
 ``clustering``: nearest inter-particle distance (in Δx) after a static-drop run
 with the cubic spline against the Wendland C2 and quintic kernels (the
 pairing/subkernel effect; Szewc, Pozorski & Minier 2012).
@@ -29,6 +33,7 @@ Usage::
 
     python benchmarks/stability.py map [--quick]
     python benchmarks/stability.py noise
+    python benchmarks/stability.py isph_tank
     python benchmarks/stability.py clustering
 """
 import argparse
@@ -189,7 +194,27 @@ def clustering_table(rows):
           else [r['state'], '', '', '']) for r in rows])
 
 
-TABLES = {'tank_noise': noise_table, 'clustering': clustering_table}
+def isph_tank_table(rows):
+    """The page's table of ``isph_tank.json``."""
+    import doc_tables
+    out = []
+    for r in rows:
+        head = [str(r['density_ratio']), str(r['viscosity_ratio']), str(r['nx']),
+                f"{r['t_end']:g}"]
+        if r['state'] != 'ran':
+            out.append(head + [r['state'], '', '', '', '', ''])
+            continue
+        out.append(head + [f"{r['dt']:.2g}", f"{r['velocity_max']:.2g}",
+                           f"{r['velocity_final']:.2g}",
+                           f"{100 * r['pressure_noise']:.2f} %", f"{100 * r['mixing']:.1f} %",
+                           f"{r['wall_time_s']:.0f} s"])
+    return doc_tables.markdown(
+        ['density ratio', 'μ ratio', 'H/Δx', 't_end', 'δt', 'max\\|u\\|/√(gH)',
+         'at t_end', 'pressure noise', 'mixing', 'wall time'], out)
+
+
+TABLES = {'tank_noise': noise_table, 'isph_tank': isph_tank_table,
+          'clustering': clustering_table}
 
 
 def write_tables(out, page=PAGE):
@@ -233,6 +258,41 @@ def study_noise(a):
                 print(row, flush=True)
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.out, 'tank_noise.json'), 'w') as fh:
+        json.dump(rows, fh, indent=1)
+    write_tables(a.out)
+    return rows
+
+
+# density ratio, μ ratio, H/Δx, t_end (√(H/g))
+ISPH_TANK_RUNS = [(1000, 100, 20, 20.0), (1000, 100, 40, 2.0), (100, 100, 20, 20.0),
+                  (100, 100, 40, 2.0), (10, 100, 20, 20.0), (10, 100, 40, 2.0),
+                  (1, 1, 20, 20.0), (1, 100, 20, 20.0)]
+
+
+def study_isph_tank(a):
+    from mpsph.cli import run_in_subprocess
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for ratio, mu_ratio, nx, t_end in ISPH_TANK_RUNS:
+            out = os.path.join(tmp, str(len(rows)))
+            res, proc = run_in_subprocess('hydrostatic_tank', [
+                '--scheme', 'isph', '--nx', str(nx), '--density-ratio', str(ratio),
+                '--viscosity-ratio', str(mu_ratio), '--t-end', str(t_end * a.t_scale)], out)
+            row = {'density_ratio': ratio, 'viscosity_ratio': mu_ratio, 'nx': nx,
+                   't_end': t_end * a.t_scale}
+            if res is None:
+                row['state'] = 'unstable'
+            else:
+                m = res['metrics']
+                row.update(state='ran', dt=res['parameters']['dt'], steps=res['steps'],
+                           velocity_max=m['velocity_max'],
+                           velocity_final=m['velocity_final'],
+                           pressure_noise=m['pressure_noise'], mixing=m['mixing_max'],
+                           wall_time_s=res['wall_time_s'])
+            rows.append(row)
+            print(row, flush=True)
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, 'isph_tank.json'), 'w') as fh:
         json.dump(rows, fh, indent=1)
     write_tables(a.out)
     return rows
@@ -288,7 +348,7 @@ def study_clustering(a):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('study', choices=['map', 'noise', 'clustering', 'tables'],
+    ap.add_argument('study', choices=['map', 'noise', 'isph_tank', 'clustering', 'tables'],
                     help="tables: rewrite the page's tables from the JSON in --out")
     ap.add_argument('--quick', action='store_true', help='map: 2 ratios, one c0 and dt.')
     ap.add_argument('--resume', action='store_true',
@@ -299,7 +359,8 @@ def main(argv=None):
     ap.add_argument('--t-scale', type=float, default=1.0, help='Multiply every t_end.')
     ap.add_argument('--out', default='docs/benchmarks/stability')
     a = ap.parse_args(argv)
-    {'map': study_map, 'noise': study_noise, 'clustering': study_clustering,
+    {'map': study_map, 'noise': study_noise, 'isph_tank': study_isph_tank,
+     'clustering': study_clustering,
      'tables': study_tables}[a.study](a)
 
 

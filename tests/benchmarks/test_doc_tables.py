@@ -14,6 +14,8 @@ DOCS = os.path.join(ROOT, 'docs', 'benchmarks')
 # (script, table, its data, the function that writes it, the page)
 TABLES = [('stability', 'tank_noise', 'stability/tank_noise.json', 'noise_table',
            'stability.md'),
+          ('stability', 'isph_tank', 'stability/isph_tank.json', 'isph_tank_table',
+           'stability.md'),
           ('stability', 'clustering', 'stability/clustering.json', 'clustering_table',
            'stability.md'),
           ('scaling', 'scaling', 'scaling/scaling.json', 'scaling_table', 'scaling.md'),
