@@ -229,6 +229,14 @@ def write_tables(out, page=PAGE):
                 doc_tables.write(page, name, 'stability', table(json.load(fh)))
 
 
+def save_rows(out, name, rows):
+    """Write a study's rows to ``out/NAME.json`` and the page's tables from them."""
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, f'{name}.json'), 'w') as fh:
+        json.dump(rows, fh, indent=1)
+    write_tables(out)
+
+
 def study_tables(a):
     write_tables(a.out)
 
@@ -256,10 +264,7 @@ def study_noise(a):
                                velocity_max=e['velocity'], wall_time_s=res['wall_time_s'])
                 rows.append(row)
                 print(row, flush=True)
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, 'tank_noise.json'), 'w') as fh:
-        json.dump(rows, fh, indent=1)
-    write_tables(a.out)
+    save_rows(a.out, 'tank_noise', rows)
     return rows
 
 
@@ -291,10 +296,7 @@ def study_isph_tank(a):
                            wall_time_s=res['wall_time_s'])
             rows.append(row)
             print(row, flush=True)
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, 'isph_tank.json'), 'w') as fh:
-        json.dump(rows, fh, indent=1)
-    write_tables(a.out)
+    save_rows(a.out, 'isph_tank', rows)
     return rows
 
 
@@ -324,10 +326,7 @@ def study_clustering(a):
                          'fraction_below_half_dx': float(np.mean(d < 0.5)),
                          'laplace_dp_error': res['errors']['laplace_dp']})
             print(rows[-1], flush=True)
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, 'clustering.json'), 'w') as fh:
-        json.dump(rows, fh, indent=1)
-    write_tables(a.out)
+    save_rows(a.out, 'clustering', rows)
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
