@@ -38,8 +38,8 @@ from mpsph.equations.density import NumberDensitySummation
 from mpsph.equations.heat import (ThermalDilatationRHS, ThermalReferenceDensity,
                                   WallTemperatureDirichlet)
 from mpsph.equations.isph import (
-    DensityCorrectionDisplacement, DensityDeficitRHS, MirrorGhostDensity,
-    PhaseDensityShepard, PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
+    DensityCorrectionDisplacement, DensityDeficitRHS, GradientCorrectionMatrix,
+    MirrorGhostDensity, PhaseDensityShepard, PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
     WallNeumannDivergenceRHS, WallNeumannPressureGradient)
 from mpsph.equations.pcg import (CG_SIZE, MirrorGhostCopy, PPEMeanFreeRHS,
                                  PPEOperatorProduct, PPEStart, PPEUpdateDirection,
@@ -284,6 +284,7 @@ class ISPHProjectionScheme(MpsphScheme):
         for prop, kind, stride in (('kcoef', 'double', self.stride),
                                    ('kcol', 'int', self.stride), ('nnz', 'int', 1),
                                    ('orig', 'int', 1), ('gradv', 'double', 9),
+                                   ('lmat', 'double', 9),
                                    ('gradt', 'double', 3)):
             if prop not in pa.properties:
                 pa.add_property(prop, type=kind, stride=stride)
@@ -293,7 +294,7 @@ class ISPHProjectionScheme(MpsphScheme):
                     pa.gpu.add_prop(prop, pa.properties[prop])
 
     def required_props(self, name):
-        typed = {'kcoef', 'kcol', 'nnz', 'orig', 'gradv', 'gradt'}
+        typed = {'kcoef', 'kcol', 'nnz', 'orig', 'gradv', 'gradt', 'lmat'}
         return [p for p in super().required_props(name) if p not in typed]
 
     def constants(self, name):
@@ -365,6 +366,13 @@ class ISPHProjectionScheme(MpsphScheme):
         """Whether ghosts (mirror or periodic) copy their original's values."""
         return self.wall_model == 'ghost' or bool(self.periodic)
 
+    def hydrostatic(self):
+        """Whether the pressure carries the body force (gravity not folded into it by a
+        thermal model): the projection's gradient then takes the kernel-gradient
+        correction (:class:`mpsph.equations.isph.GradientCorrectionMatrix`) and the
+        dummy walls are Neumann walls."""
+        return self.thermal is None and any(self.gravity)
+
     def neumann_walls(self):
         """Whether the dummy walls enter the projection as Neumann walls
         (:class:`mpsph.equations.isph.WallNeumannDivergenceRHS`): under a body force
@@ -373,16 +381,21 @@ class ISPHProjectionScheme(MpsphScheme):
         cavities' recorded form; measured with the Neumann walls: the cavity at Re 100,
         nx 25, 0.52 % off Ghia's centre lines against 0.92 %, but the heated cavity's
         Nu at nx 20 7.3 % against 2.7 %)."""
-        return bool(self.walls) and self.thermal is None and any(self.gravity)
+        return bool(self.walls) and self.hydrostatic()
 
     def predictor_equations(self):
         """Stage 0: density, wall velocity, viscous and body forces, heat conduction."""
         f, walls = self.fluid, self.walls
         gx, gy, gz = self.gravity
         groups = self._density_groups()
+        # read in the projection, after the domain update has copied them to ghosts
+        eqs = []
         if self.phases is not None:
-            # read in the projection, after the domain update has copied it to ghosts
-            groups.append(Group(equations=[PhaseDensityShepard(dest=f, sources=[f])]))
+            eqs.append(PhaseDensityShepard(dest=f, sources=[f]))
+        if self.hydrostatic():
+            eqs.append(GradientCorrectionMatrix(dest=f, sources=[f] + walls, dim=self.dim))
+        if eqs:
+            groups.append(Group(equations=eqs))
         if walls:
             eqs = [WallExtrapolationAdami(dest=w, sources=[f], gx=gx, gy=gy, gz=gz)
                    for w in walls]
@@ -419,7 +432,8 @@ class ISPHProjectionScheme(MpsphScheme):
             rhs.append(ThermalDilatationRHS(dest=f, sources=None, beta=th.beta, T0=th.T0))
         projection = self._ppe_groups(rhs)
         gradient = [ProjectionPressureAcceleration(dest=f, sources=[f],
-                                                   volume_form=self.volume_form)]
+                                                   volume_form=self.volume_form,
+                                                   corrected=int(self.hydrostatic()))]
         if neumann:
             gradient.append(WallNeumannPressureGradient(dest=f, sources=walls, gx=gx, gy=gy,
                                                         gz=gz))

@@ -417,3 +417,38 @@ def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
         norms.append(np.sqrt(np.mean(u * u + v * v)))
         field = step.on_lattice(u, v)
     assert norms[-1] < 0.85 * norms[0] and norms[-1] <= norms[99], norms[::20]
+
+
+@pytest.mark.parametrize('dim', [2, 3])
+def test_the_corrected_gradient_holds_a_hydrostatic_field_off_the_lattice(dim):
+    """Particles jittered by ±0.2Δx, p = ρ0 g (1 − y): with the kernel-gradient
+    correction the projection's −∇p/ρ is g ρ0/ρ_a to round-off (1e-10) on every particle
+    with a full kernel support, in 2D and 3D; the plain difference form is 19 % (2D)
+    and 9 % (3D) off there (measured)."""
+    from mpsph.equations.isph import (GradientCorrectionMatrix,
+                                      ProjectionPressureAcceleration)
+    n = 14 if dim == 2 else 8
+    dx = 1.0 / n
+    rng = np.random.default_rng(3)
+    axes = [np.arange(0.5, n) * dx] * dim
+    pts = [a.ravel() + 0.2 * dx * rng.uniform(-1, 1, a.size)
+           for a in np.meshgrid(*axes, indexing='ij')]
+    coords = dict(zip('xyz', pts))
+    s = ISPHProjectionScheme(dx=dx, dim=dim, gravity=(0, -1, 0))
+    worst = {}
+    for corrected in (1, 0):
+        pa = s.make_fluid_array(**coords)
+        s._add_typed_props(pa)
+        pa.add_property('pex')
+        pa.pex[:] = 1.0 - pa.y
+        groups = s._density_groups() + [
+            Group(equations=[GradientCorrectionMatrix(dest='fluid', sources=['fluid'],
+                                                      dim=dim)]),
+            Group(equations=[SetHydrostaticGuess(dest='fluid', sources=None)]),
+            Group(equations=[ProjectionPressureAcceleration(dest='fluid', sources=['fluid'],
+                                                            corrected=corrected)])]
+        evaluate([pa], groups, s.get_kernel(), dim=dim)
+        inner = np.all([(c > 3 * s.h) & (c < 1 - 3 * s.h) for c in pts], axis=0)
+        worst[corrected] = np.abs(pa.av * pa.rho - 1.0)[inner].max()
+        assert np.abs(pa.au[inner]).max() < (1e-10 if corrected else 1.0)
+    assert worst[1] < 1e-10 and worst[0] > 0.05, worst
