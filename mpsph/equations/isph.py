@@ -14,6 +14,8 @@ References
 The right-hand sides and the accelerations and displacements of the two solves; the
 solver itself (the operator K, CG) is :mod:`mpsph.equations.pcg`.
 """
+from math import sqrt
+
 from compyle.api import declare
 from pysph.sph.equation import Equation
 
@@ -200,35 +202,99 @@ class MirrorGhostDensity(Equation):
             d_theta[d_idx] = d_theta[i]
 
 
-class PhaseDensityShepard(Equation):
-    r"""**Smoothed reference density, where the interface between phases lies**
+class PhaseInterfaceNormal(Equation):
+    r"""**Normal towards the other phases, for particles beside an interface**
 
     .. math::
 
-        \tilde\rho_a = \frac{\sum_b \rho^r_b W_{ab}/\Theta_b}{\sum_b W_{ab}/\Theta_b},
+        \mathbf{n}_a = \sum_{b:\,\rho^r_b \ne \rho^r_a} \frac{\nabla_a W_{ab}}{\Theta_b},
+        \qquad \hat{\mathbf{n}}_a = \mathbf{n}_a/|\mathbf{n}_a|,
 
-    fluid sources (a Shepard mean, so a truncated kernel beside a wall keeps
-    ρ̃ = ρ^r inside one phase). The volume-form operators place the interface along
-    a pair where ρ̃ crosses the mean of the two phases' ρ^r
-    (:func:`mpsph.equations.pcg.interface_pair_density`).
+    the gradient of the other phases' volume fraction, pointing from the particle's
+    phase into the others (zero where no neighbour is of another phase). Fluid
+    sources. Read by :class:`PhaseInterfaceDistance`.
 
-    Properties: ``d_rhos``, ``d_wsum`` (scratch), ``s_rhor``, ``s_theta``.
+    Properties: ``d_nix, d_niy, d_niz``, ``d_rhor``, ``s_rhor``, ``s_theta``.
     """
 
-    def initialize(self, d_idx, d_rhos, d_wsum):
-        d_rhos[d_idx] = 0.0
-        d_wsum[d_idx] = 0.0
+    def initialize(self, d_idx, d_nix, d_niy, d_niz):
+        d_nix[d_idx] = 0.0
+        d_niy[d_idx] = 0.0
+        d_niz[d_idx] = 0.0
 
-    def loop(self, d_idx, d_rhos, d_wsum, s_idx, s_rhor, s_theta, WIJ):
-        w = WIJ / s_theta[s_idx]
-        d_rhos[d_idx] += s_rhor[s_idx] * w
-        d_wsum[d_idx] += w
+    def loop(self, d_idx, d_nix, d_niy, d_niz, d_rhor, s_idx, s_rhor, s_theta, DWIJ):
+        if s_rhor[s_idx] != d_rhor[d_idx]:
+            v = 1.0 / s_theta[s_idx]
+            d_nix[d_idx] += v * DWIJ[0]
+            d_niy[d_idx] += v * DWIJ[1]
+            d_niz[d_idx] += v * DWIJ[2]
 
-    def post_loop(self, d_idx, d_rhos, d_wsum, d_rhor):
-        if d_wsum[d_idx] > 1e-300:
-            d_rhos[d_idx] /= d_wsum[d_idx]
-        else:
-            d_rhos[d_idx] = d_rhor[d_idx]
+    def post_loop(self, d_idx, d_nix, d_niy, d_niz):
+        mag = sqrt(d_nix[d_idx] * d_nix[d_idx] + d_niy[d_idx] * d_niy[d_idx]
+                   + d_niz[d_idx] * d_niz[d_idx])
+        if mag > 1e-300:
+            d_nix[d_idx] /= mag
+            d_niy[d_idx] /= mag
+            d_niz[d_idx] /= mag
+
+
+class PhaseInterfaceDistance(Equation):
+    r"""**Distance from a particle to the interface with the other phases** (mpsph's own)
+
+    With the neighbours' positions projected on the particle's normal n̂_a
+    (:class:`PhaseInterfaceNormal`), p_b = n̂_a·(r_b − r_a), the interface lies
+    half-way between the particle's own phase's front and the other phases' front,
+
+    .. math::
+
+        d_a = \tfrac12\Big(\max_{b:\,\rho^r_b = \rho^r_a} p_b +
+        \min_{b:\,\rho^r_b \ne \rho^r_a} p_b\Big) \ge 0,
+
+    over the neighbours within ``lateral`` of the normal line through the particle
+    (the particle itself, p = 0, is one of its phase). Exact for a plane interface
+    on a lattice (Δx/2 for the first row, 3Δx/2 for the second); d = −1 where either
+    front is missing (no interface within the kernel). The pair weights place the
+    interface along a pair from these distances
+    (:func:`mpsph.equations.pcg.interface_pair_density`). The same construction as
+    :class:`mpsph.equations.wetting.InterfaceDistance`, on the phases' reference
+    densities instead of a colour.
+
+    Parameters
+    ----------
+    lateral : float
+        Largest distance of a neighbour from the normal line, > 0 (the scheme's:
+        1.5 Δx).
+
+    Properties: ``d_dint``, ``d_fsame``, ``d_fother`` (scratch), ``d_nix, d_niy, d_niz``,
+    ``d_rhor``, ``s_rhor``.
+    """
+
+    def __init__(self, dest, sources, lateral):
+        self.lat2 = lateral * lateral
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_fsame, d_fother):
+        d_fsame[d_idx] = -1e10
+        d_fother[d_idx] = 1e10
+
+    def loop(self, d_idx, d_fsame, d_fother, d_nix, d_niy, d_niz, d_rhor, s_idx, s_rhor,
+             XIJ, R2IJ):
+        p = -(d_nix[d_idx] * XIJ[0] + d_niy[d_idx] * XIJ[1] + d_niz[d_idx] * XIJ[2])
+        if R2IJ - p * p < self.lat2:
+            if s_rhor[s_idx] == d_rhor[d_idx]:
+                if p > d_fsame[d_idx]:
+                    d_fsame[d_idx] = p
+            else:
+                if p < d_fother[d_idx]:
+                    d_fother[d_idx] = p
+
+    def post_loop(self, d_idx, d_dint, d_fsame, d_fother):
+        d_dint[d_idx] = -1.0
+        if d_fsame[d_idx] > -1e9 and d_fother[d_idx] < 1e9:
+            d = 0.5 * (d_fsame[d_idx] + d_fother[d_idx])
+            if d < 0.0:
+                d = 0.0
+            d_dint[d_idx] = d
 
 
 class GradientCorrectionMatrix(Equation):
@@ -359,8 +425,8 @@ class ProjectionPressureAcceleration(Equation):
     :class:`GradientCorrectionMatrix`, exact for a linear pressure field on any
     particle arrangement.
 
-    Properties: ``d_au, d_av, d_aw, d_p, d_ps, d_rho, d_theta, d_rhor, d_rhos, d_lmat``,
-    ``s_ps, s_m, s_rho, s_theta, s_rhor, s_rhos``; stores the solution in ``p``.
+    Properties: ``d_au, d_av, d_aw, d_p, d_ps, d_rho, d_theta, d_rhor, d_dint, d_lmat``,
+    ``s_ps, s_m, s_rho, s_theta, s_rhor, s_dint``; stores the solution in ``p``.
     """
 
     def __init__(self, dest, sources, volume_form=0, corrected=0):
@@ -377,11 +443,11 @@ class ProjectionPressureAcceleration(Equation):
     def _get_helpers_(self):
         return [interface_pair_density]
 
-    def loop(self, d_idx, d_au, d_av, d_aw, d_ps, d_rho, d_theta, d_rhor, d_rhos, s_idx,
-             s_ps, s_m, s_rho, s_theta, s_rhor, s_rhos, DWIJ):
+    def loop(self, d_idx, d_au, d_av, d_aw, d_ps, d_rho, d_theta, d_rhor, d_dint, s_idx,
+             s_ps, s_m, s_rho, s_theta, s_rhor, s_dint, DWIJ):
         if self.volume_form == 1:
             rs = 2.0 * interface_pair_density(d_rho[d_idx], s_rho[s_idx], d_rhor[d_idx],
-                                              s_rhor[s_idx], d_rhos[d_idx], s_rhos[s_idx])
+                                              s_rhor[s_idx], d_dint[d_idx], s_dint[s_idx])
             fac = -4.0 * (s_ps[s_idx] - d_ps[d_idx]) / (
                 (d_theta[d_idx] + s_theta[s_idx]) * rs)
         else:

@@ -44,32 +44,29 @@ import numpy
 from compyle.api import declare
 from pysph.sph.equation import Equation
 
-def interface_pair_density(rpa=1.0, rpb=1.0, rra=1.0, rrb=1.0, rsa=1.0, rsb=1.0):
+def interface_pair_density(rpa=1.0, rpb=1.0, rra=1.0, rrb=1.0, da=-1.0, db=-1.0):
     r"""The mean density along the segment from a to b (the volume form's pair density).
 
     .. math::
 
         \bar\rho_{ab} = f\rho^p_a + (1 - f)\rho^p_b, \qquad
-        f = \frac{\tilde\rho_a - \rho_m}{\tilde\rho_a - \tilde\rho_b},
-        \quad \rho_m = \tfrac12(\rho^r_a + \rho^r_b),
+        f = \frac{d_a}{d_a + d_b},
 
-    f being the fraction of the segment on a's side of the interface, where the
-    smoothed reference density ρ̃ (``rhos``) crosses the mean of the two phases'
-    (linear interpolation along the pair). Then p_b − p_a = ρ̄_ab g·r_ba for a layered
-    hydrostatic field across a plane interface, so the pair weight 1/ρ̄_ab makes
+    f being the fraction of the segment on a's side of a plane interface that lies
+    d_a and d_b from the two particles (``dint``,
+    :class:`mpsph.equations.isph.PhaseInterfaceDistance`). Then p_b − p_a =
+    ρ̄_ab g·r_ba for a layered hydrostatic field, so the pair weight 1/ρ̄_ab makes
     −∇p/ρ = −g on both sides (the ghost-fluid method's effective coefficient for a
-    jump in 1/ρ: Liu, Fedkiw & Kang 2000, J. Comput. Phys. 160:151, Eq. 43). Same
-    phase (ρ^r_a = ρ^r_b), or ρ̃ not on both sides of ρ_m: f = 1/2, the mean of the
-    two. Symmetric in a and b (f_ba = 1 − f_ab).
+    jump in 1/ρ: Liu, Fedkiw & Kang 2000, J. Comput. Phys. 160:151). The same phase
+    (ρ^r_a = ρ^r_b), or a distance not found (d < 0): f = 1/2, the mean of the two.
+    Symmetric in a and b (f_ba = 1 − f_ab).
 
-    Parameters: ``rpa, rpb`` ρ^p, ``rra, rrb`` ρ^r, ``rsa, rsb`` ρ̃ of a and b.
+    Parameters: ``rpa, rpb`` ρ^p, ``rra, rrb`` ρ^r, ``da, db`` the distances of a and
+    b to the interface.
     """
     f = 0.5
-    if rra != rrb:
-        da = rsa - 0.5 * (rra + rrb)
-        db = rsb - 0.5 * (rra + rrb)
-        if da * db < 0.0:
-            f = da / (da - db)
+    if rra != rrb and da >= 0.0 and db >= 0.0 and da + db > 0.0:
+        f = da / (da + db)
     return f * rpa + (1.0 - f) * rpb
 
 
@@ -127,14 +124,14 @@ class PPEStart(Equation):
         d_nnz[d_idx] = 0
 
     def loop(self, d_idx, d_rr, d_diagk, d_ps, d_rhop, d_nnz, d_kcoef, d_kcol, d_theta,
-             d_rhor, d_rhos, s_idx, s_ps, s_rhop, s_m, s_theta, s_rhor, s_rhos, XIJ, DWIJ,
+             d_rhor, d_dint, s_idx, s_ps, s_rhop, s_m, s_theta, s_rhor, s_dint, XIJ, DWIJ,
              R2IJ, EPS):
         k = declare('int')
         rs = d_rhop[d_idx] + s_rhop[s_idx]
         rdw = XIJ[0] * DWIJ[0] + XIJ[1] * DWIJ[1] + XIJ[2] * DWIJ[2]
         if self.volume_form == 1:
             rs = 2.0 * interface_pair_density(d_rhop[d_idx], s_rhop[s_idx], d_rhor[d_idx],
-                                              s_rhor[s_idx], d_rhos[d_idx], s_rhos[s_idx])
+                                              s_rhor[s_idx], d_dint[d_idx], s_dint[s_idx])
             c = -8.0 * rdw / ((d_theta[d_idx] + s_theta[s_idx]) * rs * (R2IJ + EPS))
         else:
             c = -8.0 * s_m[s_idx] * rdw / (rs * rs * (R2IJ + EPS))

@@ -39,7 +39,8 @@ from mpsph.equations.heat import (ThermalDilatationRHS, ThermalReferenceDensity,
                                   WallTemperatureDirichlet)
 from mpsph.equations.isph import (
     DensityCorrectionDisplacement, DensityDeficitRHS, GradientCorrectionMatrix,
-    MirrorGhostDensity, PhaseDensityShepard, PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
+    MirrorGhostDensity, PhaseInterfaceDistance, PhaseInterfaceNormal,
+    PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
     WallNeumannDivergenceRHS, WallNeumannPressureGradient)
 from mpsph.equations.pcg import (CG_SIZE, MirrorGhostCopy, PPEMeanFreeRHS,
                                  PPEOperatorProduct, PPEStart, PPEUpdateDirection,
@@ -391,11 +392,14 @@ class ISPHProjectionScheme(MpsphScheme):
         # read in the projection, after the domain update has copied them to ghosts
         eqs = []
         if self.phases is not None:
-            eqs.append(PhaseDensityShepard(dest=f, sources=[f]))
+            eqs.append(PhaseInterfaceNormal(dest=f, sources=[f]))
         if self.hydrostatic():
             eqs.append(GradientCorrectionMatrix(dest=f, sources=[f] + walls, dim=self.dim))
         if eqs:
             groups.append(Group(equations=eqs))
+        if self.phases is not None:
+            groups.append(Group(equations=[PhaseInterfaceDistance(
+                dest=f, sources=[f], lateral=1.5 * self.dx)]))
         if walls:
             eqs = [WallExtrapolationAdami(dest=w, sources=[f], gx=gx, gy=gy, gz=gz)
                    for w in walls]

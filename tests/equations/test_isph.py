@@ -248,9 +248,10 @@ def layered(volume_form, ratio=1000.0, n=30, place_interface=True):
     """Two layers (ρ 1 below y = 1/2, 1/ratio above) on a lattice periodic in x, their
     hydrostatic pressure under g = 1 (slope ρ_k): the PPE residual b − K p with b = 0
     (−∇·(∇p/ρ), zero for the exact field) and the projection's −∇p/ρ (+1 ŷ exactly).
-    Without ``place_interface`` the smoothed density ρ̃ is not computed, and every
-    pair across the interface takes the mean of the two densities."""
-    from mpsph.equations.isph import PhaseDensityShepard, ProjectionPressureAcceleration
+    Without ``place_interface`` the particles' distances to the interface are not
+    computed, and every pair across the interface takes the mean of the two densities."""
+    from mpsph.equations.isph import (PhaseInterfaceDistance, PhaseInterfaceNormal,
+                                      ProjectionPressureAcceleration)
     from mpsph.equations.pcg import PPEMeanFreeRHS, PPEStart
     from mpsph.schemes.phase import Phase
     dx = 1.0 / n
@@ -264,9 +265,10 @@ def layered(volume_form, ratio=1000.0, n=30, place_interface=True):
     domain = DomainManager(xmin=0, xmax=1, periodic_in_x=True)
     groups = s._density_groups()
     if place_interface:
-        groups.append(Group(equations=[PhaseDensityShepard(dest='fluid',
-                                                           sources=['fluid'])]))
-    # a fresh evaluator: the periodic ghosts copy ρ̃ (as the integrator's domain update)
+        groups += [Group(equations=[PhaseInterfaceNormal(dest='fluid', sources=['fluid'])]),
+                   Group(equations=[PhaseInterfaceDistance(dest='fluid', sources=['fluid'],
+                                                           lateral=1.5 * dx)])]
+    # a fresh evaluator: the periodic ghosts copy the distances (as the domain update)
     evaluate([pa], groups, s.get_kernel(), domain=domain)
     groups = s._density_groups() + [
         Group(equations=[SetHydrostaticGuess(dest='fluid', sources=None)], real=False),
@@ -299,11 +301,10 @@ def test_the_volume_form_operator_is_symmetric_for_unequal_masses():
 
 def test_the_volume_form_holds_a_layered_hydrostatic_field():
     """The exact hydrostatic pressure of two layers at 1000:1: the volume form's −∇p/ρ
-    is g to the kernel's lattice moment in the bulk (6.8e-4 g, measured) and within
-    2.3 % of g on the two rows each side of the interface, where the pairs across it
-    take the density along the segment (3.8 % with the mean of the two, measured);
-    its PPE residual there is 2 % of D p. The mass form drives the first light row at
-    269 g (measured)."""
+    is g to the kernel's lattice moment (6.7e-4 g, measured) on every row, those beside
+    the interface too, where the pairs across it take the density along the segment
+    (3.8 % off g with the mean of the two, measured); its PPE residual there is below
+    5 % of D p. The mass form drives the first light row at 269 g (measured)."""
     worst = {}
     for place in (True, False):
         s, pa, inner = layered(1, place_interface=place)
@@ -316,7 +317,7 @@ def test_the_volume_form_holds_a_layered_hydrostatic_field():
         worst[place] = np.abs(av[inner] - 1.0).max()
         residual = np.abs(pa.rr[:n][inner]) / np.abs(pa.diagk[:n][inner] * pa.pex[:n][inner])
         assert residual.max() < 0.05
-    assert worst[True] < 0.03 < worst[False] < 0.05, worst
+    assert worst[True] < 1e-3 and 0.03 < worst[False] < 0.05, worst
     s, pa, inner = layered(0)
     n = int(np.sum(pa.tag == 0))
     assert np.abs(pa.av[:n][inner[:n]] - 1.0).max() > 100.0
@@ -387,8 +388,9 @@ def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01):
 def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
     """Dummy walls in the projection as Neumann walls (the hydrostatic flux in K's own
     form and in the gradient, the slip mirror velocity in the divergence): from rest,
-    one step leaves the 1000:1 layers at 3.0 % of g δt on the interface rows and
-    0.07 % elsewhere (measured); a uniform velocity into the walls (ratio 1, with
+    one step leaves the 1000:1 layers at rest to round-off on the interface rows and
+    within 7e-6 g δt elsewhere (measured: the corrected gradient and the pairs'
+    interface are exact for the layered field); a uniform velocity into the walls (ratio 1, with
     g δt) is removed to 1 % beyond the first rows by one projection (measured; the
     walls' own velocity in the divergence, half the flux, left 55 %); an inviscid
     random field does not grow under repeated projections (measured: r.m.s. 1.33,
@@ -399,8 +401,8 @@ def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
     y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 0.0 * y))
     assert np.abs(vstar + dt).max() < 1e-12            # u* = g δt
     near = np.abs(y - 0.5) < 2 * s.dx
-    assert np.abs(v[~near]).max() < 2e-3 * dt, np.abs(v[~near]).max() / dt
-    assert np.abs(v[near]).max() < 0.045 * dt, np.abs(v[near]).max() / dt
+    assert np.abs(v[~near]).max() < 3e-5 * dt, np.abs(v[~near]).max() / dt
+    assert np.abs(v[near]).max() < 1e-10 * dt, np.abs(v[near]).max() / dt
     s, step = walled_channel(1.0, dt=dt, mu=0.0)
     y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 1.0 + 0.0 * y))
     assert np.abs(vstar - (1.0 - dt)).max() < 1e-12
