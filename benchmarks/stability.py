@@ -22,8 +22,9 @@ Every point is classified by numbers:
 max|u|/√(gH), continuity with δ = 0.1 against δ = 0, summation for reference.
 
 ``isph_tank``: the two-layer ISPH tank at rest (``--scheme isph``) over density ratio ×
-H/Δx × t_end, μ ratio 100 (and 1 at ratio 1): max|u|/√(gH) over the run and at its
-end, pressure noise, mixing, cost.
+H/Δx × t_end, μ ratio 100 (and 1 at ratio 1), from the lattice and from a start
+jittered by ±0.1Δx: max|u|/√(gH) over the run, from t = 2 on and at its end, pressure
+noise, mixing, cost.
 
 ``clustering``: nearest inter-particle distance (in Δx) after a static-drop run
 with the cubic spline against the Wendland C2 and quintic kernels (the
@@ -200,17 +201,20 @@ def isph_tank_table(rows):
     out = []
     for r in rows:
         head = [str(r['density_ratio']), str(r['viscosity_ratio']), str(r['nx']),
-                f"{r['t_end']:g}"]
+                f"{r['jitter']:g}", f"{r['t_end']:g}"]
         if r['state'] != 'ran':
-            out.append(head + [r['state'], '', '', '', '', ''])
+            out.append(head + [r['state'], '', '', '', '', '', ''])
             continue
+        late = r['velocity_after_t2']
         out.append(head + [f"{r['dt']:.2g}", f"{r['velocity_max']:.2g}",
+                           '' if late is None else f"{late:.2g}",
                            f"{r['velocity_final']:.2g}",
                            f"{100 * r['pressure_noise']:.2f} %", f"{100 * r['mixing']:.1f} %",
                            f"{r['wall_time_s']:.0f} s"])
     return doc_tables.markdown(
-        ['density ratio', 'μ ratio', 'H/Δx', 't_end', 'δt', 'max\\|u\\|/√(gH)',
-         'at t_end', 'pressure noise', 'mixing', 'wall time'], out)
+        ['density ratio', 'μ ratio', 'H/Δx', 'start jitter / Δx', 't_end', 'δt',
+         'max\\|u\\|/√(gH)', 'from t = 2', 'at t_end', 'pressure noise', 'mixing',
+         'wall time'], out)
 
 
 TABLES = {'tank_noise': noise_table, 'isph_tank': isph_tank_table,
@@ -268,29 +272,34 @@ def study_noise(a):
     return rows
 
 
-# density ratio, μ ratio, H/Δx, t_end (√(H/g))
-ISPH_TANK_RUNS = [(1000, 100, 20, 20.0), (1000, 100, 40, 2.0), (100, 100, 20, 20.0),
-                  (100, 100, 40, 2.0), (10, 100, 20, 20.0), (10, 100, 40, 2.0),
-                  (1, 1, 20, 20.0), (1, 100, 20, 20.0)]
+# density ratio, μ ratio, H/Δx, t_end (√(H/g)), start jitter (Δx)
+ISPH_TANK_RUNS = [(1000, 100, 20, 20.0, 0.0), (1000, 100, 40, 2.0, 0.0),
+                  (100, 100, 20, 20.0, 0.0), (100, 100, 40, 2.0, 0.0),
+                  (10, 100, 20, 20.0, 0.0), (10, 100, 40, 2.0, 0.0),
+                  (1, 1, 20, 20.0, 0.0), (1, 100, 20, 20.0, 0.0),
+                  (1000, 100, 20, 20.0, 0.1), (100, 100, 20, 20.0, 0.1),
+                  (10, 100, 20, 20.0, 0.1), (1, 1, 20, 20.0, 0.1), (1, 100, 20, 20.0, 0.1)]
 
 
 def study_isph_tank(a):
     from mpsph.cli import run_in_subprocess
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for ratio, mu_ratio, nx, t_end in ISPH_TANK_RUNS:
+        for ratio, mu_ratio, nx, t_end, jitter in ISPH_TANK_RUNS:
             out = os.path.join(tmp, str(len(rows)))
             res, proc = run_in_subprocess('hydrostatic_tank', [
                 '--scheme', 'isph', '--nx', str(nx), '--density-ratio', str(ratio),
-                '--viscosity-ratio', str(mu_ratio), '--t-end', str(t_end * a.t_scale)], out)
+                '--viscosity-ratio', str(mu_ratio), '--t-end', str(t_end * a.t_scale),
+                '--jitter', str(jitter)], out)
             row = {'density_ratio': ratio, 'viscosity_ratio': mu_ratio, 'nx': nx,
-                   't_end': t_end * a.t_scale}
+                   't_end': t_end * a.t_scale, 'jitter': jitter}
             if res is None:
                 row['state'] = 'unstable'
             else:
                 m = res['metrics']
                 row.update(state='ran', dt=res['parameters']['dt'], steps=res['steps'],
                            velocity_max=m['velocity_max'],
+                           velocity_after_t2=m['velocity_after_t2'],
                            velocity_final=m['velocity_final'],
                            pressure_noise=m['pressure_noise'], mixing=m['mixing_max'],
                            wall_time_s=res['wall_time_s'])

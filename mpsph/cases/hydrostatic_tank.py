@@ -7,8 +7,10 @@ hydrostatic pressure p(y) = p_b + ρ2 g (H − y) above the interface and
 p_b + ρ2 g H/2 + ρ1 g (H/2 − y) below (p_b: ``--background-pressure``). The particles start from that state (masses set
 from the inverse equation of state on the lattice), so every deviation is the
 scheme's own. Metrics: pressure noise rms(p − p_exact)/(ρ1 g H), spurious velocity
-max|u|/√(gH) over time, and interface mixing: the fraction of particles more than
-2h on the wrong side of the interface.
+max|u|/√(gH) over time (and its largest value from t = 2 √(H/g) on), and interface
+mixing: the fraction of particles more than 2h on the wrong side of the interface.
+``--jitter`` starts the particles off the lattice (each displaced by a uniform random
+±jitter·Δx), which is not a discrete equilibrium: the layers must settle.
 
 A stability test: whether the layers stay at rest depends on the pressure term and the
 background pressure (measured: ``docs/benchmarks/stability.md``, "The tank at rest").
@@ -63,6 +65,9 @@ class HydrostaticTank(PeriodicChannelCase):
                            help='End time (units of sqrt(H/g)).')
         group.add_argument('--closed', action='store_true', default=False,
                            help='Side walls instead of periodicity in x (MPI runs need it).')
+        group.add_argument('--jitter', type=float, default=0.0,
+                           help='Start off the lattice: each fluid particle displaced by a '
+                                'uniform random ±jitter·Δx in x and y (seeded), 0..0.3.')
 
     def consume_case_options(self):
         o = self.options
@@ -75,6 +80,7 @@ class HydrostaticTank(PeriodicChannelCase):
         self.mach_factor = check_range('mach_factor', o.mach_factor, lo=1.0, hi=1e3)
         self.t_end = check_positive('t_end', o.t_end)
         self.closed = bool(o.closed)
+        self.jitter = check_range('jitter', o.jitter, lo=0.0, hi=0.3)
         self.dx = self.H / self.nx
         self.a = 0.5 * self.H
         self.width = 12 * self.dx
@@ -93,7 +99,7 @@ class HydrostaticTank(PeriodicChannelCase):
         p = dict(nx=self.nx, height=self.H, g=self.g, rho1=self.rho1,
                  density_ratio=self.ratio, mu1=self.mu1, viscosity_ratio=self.mu_ratio,
                  t_end=self.t_end, scheme=self.method, kernel=s.kernel, hdx=s.hdx,
-                 closed=self.closed, dt=s.get_timestep())
+                 closed=self.closed, jitter=self.jitter, dt=s.get_timestep())
         if self.method == 'isph':
             p.update(correction=s.correction, tolerance=s.tolerance, p_b=0.0)
         else:
@@ -116,7 +122,11 @@ class HydrostaticTank(PeriodicChannelCase):
 
     def create_particles(self):
         x, y, xw, yw = self.channel_lattice()
-        low = y < self.a
+        low = y < self.a                # the layers of the lattice rows, before any jitter
+        if self.jitter > 0:
+            rng = np.random.default_rng(1)
+            x = x + self.jitter * self.dx * rng.uniform(-1, 1, x.size)
+            y = y + self.jitter * self.dx * rng.uniform(-1, 1, y.size)
         wall = self.scheme.make_wall_array('wall', x=xw, y=yw)
         if self.method == 'isph':
             return [self.scheme.make_fluid_array(x=x, y=y, phase=np.where(low, 0, 1)), wall]
@@ -174,8 +184,10 @@ class HydrostaticTank(PeriodicChannelCase):
         scale = rho1 * g * H
         hist = run['history']
         vel = [rec['umax'] / math.sqrt(g * H) for rec in hist]
+        late = [v for rec, v in zip(hist, vel) if rec['t'] >= 2.0]
         metrics = {'pressure_noise': float(np.sqrt(np.mean(dp ** 2)) / scale),
                    'velocity_max': max(vel), 'velocity_final': vel[-1],
+                   'velocity_after_t2': max(late) if late else None,
                    'mixing_final': hist[-1]['mixing'],
                    'mixing_max': max(rec['mixing'] for rec in hist),
                    'escaped_particles': escaped,
