@@ -22,8 +22,8 @@ Every point is classified by numbers:
 max|u|/√(gH), continuity with δ = 0.1 against δ = 0, summation for reference.
 
 ``isph_tank``: the two-layer ISPH tank at rest (``--scheme isph``) over density ratio ×
-H/Δx × t_end, μ ratio 100 (and 1 at ratio 1), from the lattice and from a start
-jittered by ±0.1Δx: max|u|/√(gH) over the run, from t = 2 on and at its end, pressure
+H/Δx × t_end, μ ratio 100 (and 1 at ratio 1), and air over water in a 1 cm tank,
+from the lattice and from a start jittered by ±0.1Δx (times in √(H/g)): max|u|/√(gH) over the run, from t = 2 on and at its end, pressure
 noise, mixing, cost.
 
 ``clustering``: nearest inter-particle distance (in Δx) after a static-drop run
@@ -209,7 +209,7 @@ def isph_tank_table(rows):
         out.append(head + [f"{r['dt']:.2g}", f"{r['velocity_max']:.2g}",
                            '' if late is None else f"{late:.2g}",
                            f"{r['velocity_final']:.2g}",
-                           f"{100 * r['pressure_noise']:.2f} %", f"{100 * r['mixing']:.1f} %",
+                           f"{100 * r['pressure_noise']:.2g} %", f"{100 * r['mixing']:.1f} %",
                            f"{r['wall_time_s']:.0f} s"])
     return doc_tables.markdown(
         ['density ratio', 'μ ratio', 'H/Δx', 'start jitter / Δx', 't_end', 'δt',
@@ -278,7 +278,12 @@ ISPH_TANK_RUNS = [(1000, 100, 20, 20.0, 0.0), (1000, 100, 40, 2.0, 0.0),
                   (10, 100, 20, 20.0, 0.0), (10, 100, 40, 2.0, 0.0),
                   (1, 1, 20, 20.0, 0.0), (1, 100, 20, 20.0, 0.0),
                   (1000, 100, 20, 20.0, 0.1), (100, 100, 20, 20.0, 0.1),
-                  (10, 100, 20, 20.0, 0.1), (1, 1, 20, 20.0, 0.1), (1, 100, 20, 20.0, 0.1)]
+                  (10, 100, 20, 20.0, 0.1), (1, 1, 20, 20.0, 0.1), (1, 100, 20, 20.0, 0.1),
+                  ('air/water', 'air/water', 20, 20.0, 0.0),
+                  ('air/water', 'air/water', 20, 20.0, 0.1)]
+# air over water in a 1 cm tank: ρ 1000 / 1.2, μ 1e-3 / 1.8e-5, g 9.81 (t_end in √(H/g))
+AIR_WATER = ['--rho1', '1000', '--density-ratio', str(1000 / 1.2), '--mu1', '1e-3',
+             '--viscosity-ratio', str(1e-3 / 1.8e-5), '--g', '9.81', '--height', '0.01']
 
 
 def study_isph_tank(a):
@@ -287,17 +292,20 @@ def study_isph_tank(a):
     with tempfile.TemporaryDirectory() as tmp:
         for ratio, mu_ratio, nx, t_end, jitter in ISPH_TANK_RUNS:
             out = os.path.join(tmp, str(len(rows)))
+            scale = 1.0
+            fluids = ['--density-ratio', str(ratio), '--viscosity-ratio', str(mu_ratio)]
+            if ratio == 'air/water':
+                scale, fluids = math.sqrt(0.01 / 9.81), AIR_WATER
             res, proc = run_in_subprocess('hydrostatic_tank', [
-                '--scheme', 'isph', '--nx', str(nx), '--density-ratio', str(ratio),
-                '--viscosity-ratio', str(mu_ratio), '--t-end', str(t_end * a.t_scale),
-                '--jitter', str(jitter)], out)
+                '--scheme', 'isph', '--nx', str(nx), '--t-end', str(t_end * a.t_scale * scale),
+                '--jitter', str(jitter)] + fluids, out)
             row = {'density_ratio': ratio, 'viscosity_ratio': mu_ratio, 'nx': nx,
                    't_end': t_end * a.t_scale, 'jitter': jitter}
             if res is None:
                 row['state'] = 'unstable'
             else:
                 m = res['metrics']
-                row.update(state='ran', dt=res['parameters']['dt'], steps=res['steps'],
+                row.update(state='ran', dt=res['parameters']['dt'] / scale, steps=res['steps'],
                            velocity_max=m['velocity_max'],
                            velocity_after_t2=m['velocity_after_t2'],
                            velocity_final=m['velocity_final'],

@@ -62,7 +62,7 @@ class HydrostaticTank(PeriodicChannelCase):
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='c0 of the heavy fluid / sqrt(gH).')
         group.add_argument('--t-end', type=float, default=2.0, dest='t_end',
-                           help='End time (units of sqrt(H/g)).')
+                           help='End time (sqrt(H/g) = 1 at the default H and g).')
         group.add_argument('--closed', action='store_true', default=False,
                            help='Side walls instead of periodicity in x (MPI runs need it).')
         group.add_argument('--jitter', type=float, default=0.0,
@@ -184,7 +184,7 @@ class HydrostaticTank(PeriodicChannelCase):
         scale = rho1 * g * H
         hist = run['history']
         vel = [rec['umax'] / math.sqrt(g * H) for rec in hist]
-        late = [v for rec, v in zip(hist, vel) if rec['t'] >= 2.0]
+        late = [v for rec, v in zip(hist, vel) if rec['t'] >= 2.0 * math.sqrt(H / g)]
         metrics = {'pressure_noise': float(np.sqrt(np.mean(dp ** 2)) / scale),
                    'velocity_max': max(vel), 'velocity_final': vel[-1],
                    'velocity_after_t2': max(late) if late else None,
