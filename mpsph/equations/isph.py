@@ -413,12 +413,14 @@ class ProjectionPressureAcceleration(Equation):
 
     .. math::
 
-        \mathbf{a}_a = -\sum_b \frac{4\,(p_b - p_a)}{(\Theta_a + \Theta_b)
-        (\rho_a + \rho_b)}\nabla_a W_{ab},
+        \mathbf{a}_a = -\sum_b \frac{4\,(p_b - p_a)}{(\Theta_a + \Theta_b)\,
+        2\bar\rho_{ab}}\nabla_a W_{ab},
 
-    the same as above for one density; across an interface the harmonic mean of
-    1/ρ, so that a light particle is not driven by the heavy side's pressure
-    gradient over its own density (1000 g at 1000:1).
+    with the operator's pair density ρ̄_ab (:func:`mpsph.equations.pcg.
+    interface_pair_density`): the same as above for one density; across an
+    interface the density along the pair's segment, so that a light particle is
+    not driven by the heavy side's pressure gradient over its own density (1000 g
+    at 1000:1 with the mass form).
 
     With ``corrected`` the sum (and the walls' terms of its group, whose post_loop
     comes after every loop) is multiplied by the kernel-gradient correction L_a of

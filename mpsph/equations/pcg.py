@@ -98,16 +98,19 @@ class PPEStart(Equation):
 
     .. math::
 
-        c_{ab} = -\frac{8}{(\Theta_a + \Theta_b)(\rho^p_a + \rho^p_b)}
+        c_{ab} = -\frac{8}{(\Theta_a + \Theta_b)\,2\bar\rho_{ab}}
         \frac{\mathbf{r}_{ab}\cdot\nabla_a W_{ab}}{r_{ab}^2 + \eta^2},
 
     symmetric for any masses and equal to the mass form for equal ones
-    (ρ = mΘ); across an interface the pair's 2/(ρ^p_a + ρ^p_b) is the harmonic
-    mean of 1/ρ, which keeps the normal flux ∇p/ρ of a layered fluid continuous
-    (mpsph's form of the multiphase projection, not the lecture's).
+    (ρ = mΘ); ρ̄_ab is the pair's density along its segment
+    (:func:`interface_pair_density`: the mean of the two within a phase, the
+    interface placed from the particles' distances to it across one), which keeps
+    the normal flux ∇p/ρ of a layered fluid continuous (mpsph's form of the
+    multiphase projection, not the lecture's).
 
     Properties: ``d_rhs, d_rhop, d_ps, d_rr, d_zz, d_pk, d_diagk, d_rz, d_r2, d_nnz,
-    d_kcoef, d_kcol, d_theta``, ``s_ps, s_rhop, s_m, s_theta``; constant ``d_cg``.
+    d_kcoef, d_kcol, d_theta, d_rhor, d_dint``, ``s_ps, s_rhop, s_m, s_theta, s_rhor,
+    s_dint``; constant ``d_cg``.
     """
 
     def __init__(self, dest, sources, stride, volume_form=0):
