@@ -26,6 +26,12 @@ H/Δx × t_end, μ ratio 100 (and 1 at ratio 1), and air over water in a 1 cm ta
 from the lattice and from a start jittered by ±0.1Δx (times in √(H/g)): max|u|/√(gH) over the run, from t = 2 on and at its end, pressure
 noise, mixing, cost.
 
+``isph_drop``: the static drop (Laplace jump, spurious Ca in the second half of the run)
+side by side: WCSPH (the Θ scheme, raw and smoothed κ) against two-phase ISPH (the exact
+projection with the CSF force in the projection gradient's form, raw and smoothed κ, and
+with Brackbill's σκn/⟨ρ⟩), at 1:1 and 1000:1 (μ ratio 100, t_end 0.2 as the validation
+plan's row); ``--drop-nx`` resolutions, rows merged into the JSON by run.
+
 ``clustering``: nearest inter-particle distance (in Δx) after a static-drop run
 with the cubic spline against the Wendland C2 and quintic kernels (the
 pairing/subkernel effect; Szewc, Pozorski & Minier 2012).
@@ -35,6 +41,7 @@ Usage::
     python benchmarks/stability.py map [--quick]
     python benchmarks/stability.py noise
     python benchmarks/stability.py isph_tank
+    python benchmarks/stability.py isph_drop [--drop-nx 10 20]
     python benchmarks/stability.py clustering
 """
 import argparse
@@ -217,8 +224,28 @@ def isph_tank_table(rows):
          'wall time'], out)
 
 
+def isph_drop_table(rows):
+    """The page's table of ``isph_drop.json``."""
+    import doc_tables
+    out = []
+    for r in sorted(rows, key=lambda r: (r['density_ratio'], r['nx'], r['order'])):
+        head = [str(r['density_ratio']), r['variant'], str(r['nx']), f"{r['t_end']:g}"]
+        if r['state'] != 'ran':
+            out.append(head + [r['state'], '', '', '', '', ''])
+            continue
+        iters = r.get('ppe_iterations_mean')
+        out.append(head + [f"{100 * r['laplace_error']:.2f} %", f"{r['ca_late']:.2g}",
+                           f"{r['ca_max']:.2g}", str(r['steps']),
+                           '' if iters is None else f"{iters:.0f}",
+                           f"{1e3 * r['wall_time_s'] / r['steps']:.0f} ms"])
+    return doc_tables.markdown(
+        ['density ratio', 'scheme', 'R/Δx', 't_end', 'Laplace Δp error',
+         'spurious Ca (2nd half)', 'Ca max', 'steps', 'PCG iterations / step',
+         'wall time / step'], out)
+
+
 TABLES = {'tank_noise': noise_table, 'isph_tank': isph_tank_table,
-          'clustering': clustering_table}
+          'clustering': clustering_table, 'isph_drop': isph_drop_table}
 
 
 def write_tables(out, page=PAGE):
@@ -317,6 +344,54 @@ def study_isph_tank(a):
     return rows
 
 
+# (label, options) of the static-drop study, in the table's order
+ISPH_DROP_VARIANTS = [
+    ('WCSPH (Θ), raw κ', []),
+    ('WCSPH (Θ), smoothed κ', ['--curvature-smoothing']),
+    ('ISPH exact, balanced CSF, raw κ', ['--scheme', 'isph']),
+    ('ISPH exact, balanced CSF, smoothed κ', ['--scheme', 'isph', '--curvature-smoothing']),
+    ('ISPH exact, Brackbill CSF, raw κ', ['--scheme', 'isph', '--csf', 'brackbill'])]
+DROP_RATIOS = {1: ['--t-end', '0.5'],
+               1000: ['--t-end', '0.2', '--density-ratio', '1000', '--viscosity-ratio', '100']}
+# the WCSPH light phase's equal stiffness (the validation plan's row)
+WCSPH_1000 = ['--c-ratio', '31.6228']
+
+
+def study_isph_drop(a):
+    from mpsph.cli import run_in_subprocess
+    path = os.path.join(a.out, 'isph_drop.json')
+    rows = []
+    if os.path.exists(path):
+        with open(path) as fh:
+            rows = json.load(fh)
+    with tempfile.TemporaryDirectory() as tmp:
+        for nx in a.drop_nx:
+            for ratio, base in DROP_RATIOS.items():
+                for order, (label, opts) in enumerate(ISPH_DROP_VARIANTS):
+                    args = ['--nx', str(nx)] + base + opts
+                    if ratio == 1000 and 'isph' not in opts:
+                        args += WCSPH_1000
+                    res, proc = run_in_subprocess('static_drop', args,
+                                                  os.path.join(tmp, str(len(rows))))
+                    row = {'density_ratio': ratio, 'variant': label, 'order': order,
+                           'nx': nx, 't_end': float(base[1]), 'args': args}
+                    if res is None:
+                        row['state'] = 'unstable'
+                    else:
+                        m = res['metrics']
+                        row.update(state='ran', steps=res['steps'],
+                                   laplace_error=res['errors']['laplace_dp'],
+                                   ca_late=m['capillary_number_late_max'],
+                                   ca_max=m['capillary_number_max'],
+                                   ppe_iterations_mean=m.get('ppe_iterations_mean'),
+                                   wall_time_s=res['wall_time_s'])
+                    rows = [r for r in rows if (r['density_ratio'], r['variant'], r['nx'])
+                            != (ratio, label, nx)] + [row]
+                    print(row, flush=True)
+                    save_rows(a.out, 'isph_drop', rows)
+    return rows
+
+
 def study_clustering(a):
     from pysph.solver.utils import get_files, load
     from mpsph.postprocess import nearest_distances
@@ -364,7 +439,8 @@ def study_clustering(a):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('study', choices=['map', 'noise', 'isph_tank', 'clustering', 'tables'],
+    ap.add_argument('study', choices=['map', 'noise', 'isph_tank', 'isph_drop', 'clustering',
+                                      'tables'],
                     help="tables: rewrite the page's tables from the JSON in --out")
     ap.add_argument('--quick', action='store_true', help='map: 2 ratios, one c0 and dt.')
     ap.add_argument('--resume', action='store_true',
@@ -372,10 +448,13 @@ def main(argv=None):
     ap.add_argument('--scenes', nargs='*', default=list(SCENES), choices=list(SCENES))
     ap.add_argument('--ratios', type=int, nargs='*', default=[1, 10], help='noise: ratios.')
     ap.add_argument('--nx', type=int, default=20, help='noise, clustering: resolution.')
+    ap.add_argument('--drop-nx', type=int, nargs='*', default=[10], dest='drop_nx',
+                    help='isph_drop: resolutions R/Δx.')
     ap.add_argument('--t-scale', type=float, default=1.0, help='Multiply every t_end.')
     ap.add_argument('--out', default='docs/benchmarks/stability')
     a = ap.parse_args(argv)
     {'map': study_map, 'noise': study_noise, 'isph_tank': study_isph_tank,
+     'isph_drop': study_isph_drop,
      'clustering': study_clustering,
      'tables': study_tables}[a.study](a)
 

@@ -78,7 +78,7 @@ class PeriodicDropCase(MpsphCase):
         return dict(nx=self.nx, dim=self.dim, walls=self.walls, sigma=self.sigma, rho=self.rho, mu=self.mu,
                     density_ratio=self.ratio, viscosity_ratio=self.mu_ratio,
                     c0=self.c0, c_ratio=self.c_ratio, t_end=self.t_end,
-                    density=self.scheme.density, kernel=self.scheme.kernel,
+                    density=getattr(self.scheme, 'density', None), kernel=self.scheme.kernel,
                     hdx=self.scheme.hdx, **self.geometry_parameters())
 
     def create_scheme(self):
@@ -106,7 +106,9 @@ class PeriodicDropCase(MpsphCase):
                     zmax=self.L if three else 0, periodic_in_x=True, periodic_in_y=True,
                     periodic_in_z=three)
 
-    def create_particles(self):
+    def drop_lattice(self):
+        """The lattice ``{'x': .., 'y': .., 'z': ..}``, which of its points are in the
+        drop and which in the box (the rest are walls)."""
         dx = self.dx
         # with walls: the lattice continues outside [0, L]^d for the kernel support
         layers = int(math.ceil(3 * self.scheme.hdx)) + 1 if self.walls else 0
@@ -116,7 +118,10 @@ class PeriodicDropCase(MpsphCase):
         if self.dim == 2:
             coords.append(np.zeros_like(coords[0]))
         mask = self.inside(*coords) & box
-        xyz = dict(zip('xyz', coords))
+        return dict(zip('xyz', coords)), mask, box
+
+    def create_particles(self):
+        xyz, mask, box = self.drop_lattice()
         arrays = [self.scheme.make_phase_array('drop', rho=self.drop_density(),
                                                **{k: v[mask] for k, v in xyz.items()}),
                   self.scheme.make_phase_array('matrix',

@@ -10,13 +10,21 @@ Default parameters (Adami, Hu & Adams 2010 use the same box and σ): R = 0.25,
 σ = 1, ρ_drop = 1, μ_drop = 0.05 (Oh = μ/√(ρσR) = 0.1), c0 = 10 √(σ/(ρ R)).
 ``--density-ratio`` ρ_drop/ρ_matrix (default 1, also 1000) and
 ``--viscosity-ratio`` μ_drop/μ_matrix (default 1). ``--nx`` is R/Δx.
+
+Schemes (``--scheme``): ``wcsph`` (default: the Θ scheme, one array per phase) and
+``isph`` (the two-phase projection, both phases in one array, the exact projection and
+the CSF force in the projection gradient's form: a balanced force; periodic box, CPU).
+ISPH has no sound speed: ``--mach-factor`` and ``--c-ratio`` do not apply.
 """
+import types
+
 import numpy as np
 
 from mpsph.case import subplots
 from mpsph.scenes import PeriodicDropCase
 from mpsph.reference import laplace_pressure_jump
-from mpsph.checks import check_positive
+from mpsph.checks import ParameterError, check_positive
+from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_scheme
 
 
 class StaticDrop(PeriodicDropCase):
@@ -44,6 +52,43 @@ class StaticDrop(PeriodicDropCase):
     def inside(self, x, y, z):
         return distance(x, y, z, self.centre()) < self.R
 
+    def create_scheme(self):
+        return choose_scheme('wcsph', wcsph=ThetaWCSPHScheme(dim=2),
+                             isph=ISPHProjectionScheme(fluid='fluid', dim=2))
+
+    def consume_case_options(self):
+        super().consume_case_options()
+        self.method = self.options.scheme
+        if self.method == 'isph':
+            self.refuse_mpi_for_isph()
+            o = self.options
+            for what, bad in (('--walls', self.walls), ('--opencl/--cuda (its periodic '
+                              'ghosts fail there)', o.with_opencl or o.with_cuda)):
+                if bad:
+                    raise ParameterError(f"mpsph: static_drop --scheme isph runs in the "
+                                         f"periodic box on the CPU (got {what})")
+
+    def configure_scheme(self):
+        if self.method != 'isph':
+            return super().configure_scheme()
+        phases = [Phase('drop', self.rho, self.mu, 1.0),
+                  Phase('matrix', self.rho / self.ratio, self.mu / self.mu_ratio, 1.0)]
+        u_cap = (self.sigma / (self.rho * self.R_ref)) ** 0.5
+        self.scheme.configure(phases=phases, dx=self.dx, dim=self.dim, sigma=self.sigma,
+                              periodic=True, exact_projection=True, u_ref=u_cap,
+                              tf=self.t_end)
+
+    def create_particles(self):
+        if self.method != 'isph':
+            return super().create_particles()
+        xyz, mask, box = self.drop_lattice()
+        fluid = self.scheme.make_fluid_array(phase=np.where(mask[box], 0, 1),
+                                             **{k: v[box] for k, v in xyz.items()})
+        if self.options.preset_laplace:
+            fluid.p[:] = np.where(mask[box], laplace_pressure_jump(self.sigma, self.R,
+                                                                   self.dim), 0.0)
+        return [fluid]
+
     def add_case_options(self, group):
         super().add_case_options(group)
         group.add_argument('--preset-laplace', action='store_true', dest='preset_laplace',
@@ -62,23 +107,25 @@ class StaticDrop(PeriodicDropCase):
         return float(self.scheme.density_for_pressure('drop', p_matrix + dp))
 
     def extra_history(self, solver):
-        d, m = self._history_arrays()
-        for pa in (d, m):
+        arrays = self._history_arrays()
+        for pa in arrays:
             if pa.gpu is not None:
                 pa.gpu.pull('x', 'y', 'z', 'p', 'tag')
+        d, m = drop_and_matrix({pa.name: pa for pa in arrays})
         c = self.centre()
-        return {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R, self.global_sum),
-                'mixing': mixing_fraction(d, m, c, self.R, self.global_sum)}
+        rec = {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R, self.global_sum),
+               'mixing': mixing_fraction(d, m, c, self.R, self.global_sum)}
+        if self.method == 'isph':
+            rec['ppe_iterations'] = float(arrays[0].ppe[0])
+        return rec
 
     def evaluate(self, run, last):
         hist = run['history']
         p = run['parameters']
         R, sigma, mu = p['radius'], p['sigma'], p['mu']
         dim = p.get('dim', 2)
-        arrays = last['arrays']
         c = (2 * R, 2 * R, 2 * R if dim == 3 else 0.0)
-        d = arrays['drop']
-        m = arrays['matrix']
+        d, m = drop_and_matrix(last['arrays'])
         # Time average over the second half of the run: the WCSPH start excites a
         # weakly damped acoustic breathing mode that a single snapshot would alias.
         t_end = hist[-1]['t']
@@ -95,6 +142,9 @@ class StaticDrop(PeriodicDropCase):
                    'momentum_rel': max(
                        float(np.linalg.norm(rec['momentum'])) /
                        max(rec['momentum_abs'], 1e-300) for rec in hist)}
+        if 'ppe_iterations' in hist[-1]:
+            metrics['ppe_iterations_mean'] = float(np.mean([rec['ppe_iterations']
+                                                            for rec in hist]))
         reference = {'laplace_dp': dp_exact, 'capillary_number': 0.0}
         # spurious currents once the start-up transient has passed (second half)
         late = [c for rec, c in zip(hist, ca) if rec['t'] >= 0.5 * t_end]
@@ -118,6 +168,18 @@ class StaticDrop(PeriodicDropCase):
         ax[1].set_xlabel('t')
         ax[1].set_ylabel('Ca = max|u| μ/σ')
         self.save_figure(fig)
+
+
+def drop_and_matrix(arrays):
+    """The two phases' particles (``x, y, z, p, tag, h``) of arrays by name: the
+    'drop' and 'matrix' arrays, or the one ISPH 'fluid' array split by ``phase``."""
+    if 'fluid' not in arrays:
+        return arrays['drop'], arrays['matrix']
+    pa = arrays['fluid']
+    k = np.round(np.asarray(pa.phase)).astype(int)
+    return [types.SimpleNamespace(name=name, **{a: np.asarray(getattr(pa, a))[k == i]
+                                                for a in ('x', 'y', 'z', 'p', 'tag', 'h')})
+            for i, name in enumerate(('drop', 'matrix'))]
 
 
 def distance(x, y, z, centre):

@@ -35,15 +35,35 @@ class VelocityDivergenceRHS(Equation):
         \qquad \rho^p_a = \rho_a .
 
     Sources: the fluid (with its mirror ghosts) and dummy walls, whose
-    velocity is the prescribed wall velocity. Properties: ``d_rhs``,
+    velocity is the prescribed wall velocity.
+
+    Parameters
+    ----------
+    incremental : int
+        1: the unknown is the pressure increment φ = pⁿ⁺¹ − pⁿ of the incremental
+        projection (u* then carries −∇pⁿ/ρ; :class:`PredictorPressureSolution`),
+        started from 0; 0: the pressure itself, warm-started from pⁿ.
+
+    Properties: ``d_rhs``,
     ``d_rhop``, ``d_rho``, ``d_ps``, ``d_p``, ``d_u, d_v, d_w``, ``s_u, s_v, s_w``, ``s_m``,
     ``s_rho``.
     """
 
-    def initialize(self, d_idx, d_rhs, d_rhop, d_rho, d_ps, d_p):
+    def __init__(self, dest, sources, incremental=0, volume_form=0):
+        self.incremental = int(incremental)
+        self.volume_form = int(volume_form)
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_rhs, d_rhop, d_rho, d_rhor, d_ps, d_p):
         d_rhs[d_idx] = 0.0
-        d_rhop[d_idx] = d_rho[d_idx]
-        d_ps[d_idx] = d_p[d_idx]        # warm start: the last step's pressure
+        if self.volume_form == 1:
+            d_rhop[d_idx] = d_rhor[d_idx]
+        else:
+            d_rhop[d_idx] = d_rho[d_idx]
+        if self.incremental == 1:
+            d_ps[d_idx] = 0.0           # the increment φ: no warm start
+        else:
+            d_ps[d_idx] = d_p[d_idx]    # warm start: the last step's pressure
 
     def loop(self, d_idx, d_rhs, s_idx, s_m, s_rho, VIJ, DWIJ, dt):
         vdw = VIJ[0] * DWIJ[0] + VIJ[1] * DWIJ[1] + VIJ[2] * DWIJ[2]
@@ -202,6 +222,38 @@ class MirrorGhostDensity(Equation):
             d_theta[d_idx] = d_theta[i]
 
 
+class MirrorGhostInterfaceDistance(Equation):
+    r"""**Ghosts take their original's distance to the interface** (``dint``)
+
+    For the pairs of the incremental projection's predictor, which runs before the
+    domain update that would copy it (:class:`PhaseInterfaceDistance` computes it on
+    real particles). ``real=False`` group. Properties: ``d_tag, d_orig, d_dint``.
+    """
+
+    def initialize(self, d_idx, d_tag, d_orig, d_dint):
+        i = declare('int')
+        if d_tag[d_idx] != 0:
+            i = d_orig[d_idx]
+            d_dint[d_idx] = d_dint[i]
+
+
+class MirrorGhostNormalCopy(Equation):
+    r"""**Ghosts take their original's unit normal** (``nhx, nhy, nhz, nflag``) for the
+    curvature sum of the predictor, which runs before the domain update that would copy
+    them. ``real=False`` group. Properties: ``d_tag, d_orig, d_nhx, d_nhy, d_nhz,
+    d_nflag``.
+    """
+
+    def initialize(self, d_idx, d_tag, d_orig, d_nhx, d_nhy, d_nhz, d_nflag):
+        i = declare('int')
+        if d_tag[d_idx] != 0:
+            i = d_orig[d_idx]
+            d_nhx[d_idx] = d_nhx[i]
+            d_nhy[d_idx] = d_nhy[i]
+            d_nhz[d_idx] = d_nhz[i]
+            d_nflag[d_idx] = d_nflag[i]
+
+
 class PhaseInterfaceNormal(Equation):
     r"""**Normal towards the other phases, for particles beside an interface**
 
@@ -315,16 +367,25 @@ class GradientCorrectionMatrix(Equation):
     on the tank at rest with a light layer of ν = 1e-4 (1:1, μ ratio 100, H/Δx 20):
     max|u| 4.2e-5 √(gH) to t = 20 with it, exponential growth to 0.59 by t ≈ 10 without.
 
+    With ``volume_form`` the volume is the pair's, V_ab = 2/(Θ_a + Θ_b), the one of
+    the volume-form gradient (:class:`ProjectionPressureAcceleration`), so that the
+    corrected sum of that gradient is exact for a linear field (with V_b the
+    hydrostatic field off the lattice is not a fixed point: measured 5e-4 √(gH) in
+    one step of the jittered 1:1 tank).
+
     Parameters
     ----------
     dim : int
         2 (the z row and column are the identity) or 3.
+    volume_form : int
+        1: the pair volume 2/(Θ_a + Θ_b); 0: V_b = 1/Θ_b.
 
-    Properties: ``d_lmat``, ``s_theta``.
+    Properties: ``d_lmat``, ``d_theta``, ``s_theta``.
     """
 
-    def __init__(self, dest, sources, dim=2):
+    def __init__(self, dest, sources, dim=2, volume_form=0):
         self.dim = dim
+        self.volume_form = int(volume_form)
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_lmat):
@@ -332,9 +393,11 @@ class GradientCorrectionMatrix(Equation):
         for i in range(9):
             d_lmat[9 * d_idx + i] = 0.0
 
-    def loop(self, d_idx, d_lmat, s_idx, s_theta, XIJ, DWIJ):
+    def loop(self, d_idx, d_lmat, d_theta, s_idx, s_theta, XIJ, DWIJ):
         i, j = declare('int', 2)
         v = 1.0 / s_theta[s_idx]
+        if self.volume_form == 1:
+            v = 2.0 / (d_theta[d_idx] + s_theta[s_idx])
         for i in range(3):
             for j in range(3):
                 # r_b − r_a = −XIJ
@@ -384,6 +447,25 @@ class GradientCorrectionMatrix(Equation):
             d_lmat[b + 8] = 1.0
 
 
+class PredictorPressureSolution(Equation):
+    r"""**The incremental projection's predictor takes the last pressure: ps = pⁿ** (no loop)
+
+    So that :class:`ProjectionPressureAcceleration` in the predictor puts −∇pⁿ/ρ into
+    u* (Goda 1979, J. Comput. Phys. 30:76; Guermond, Minev & Shen 2006, Comput.
+    Methods Appl. Mech. Eng. 195:6011, the standard incremental scheme). Why: a
+    state whose forces the discrete gradient of some pressure balances exactly (a
+    layered hydrostatic field with the corrected gradient on any arrangement, a
+    Laplace jump against a force in the gradient's own form) is then a fixed point of
+    the step, whatever the PPE's Laplacian: u* = uⁿ = 0, φ = 0. The non-incremental
+    step rebuilds p from the PPE each step, and its Laplacian is not the divergence
+    of its gradient on disordered particles. Put it in a group with ``real=False``
+    (periodic and mirror ghosts hold their original's p). Properties: ``d_ps, d_p``.
+    """
+
+    def initialize(self, d_idx, d_ps, d_p):
+        d_ps[d_idx] = d_p[d_idx]
+
+
 class PredictorAccelerationReset(Equation):
     """**Zero the accelerations before the predictor's force terms** (no loop).
 
@@ -427,20 +509,28 @@ class ProjectionPressureAcceleration(Equation):
     :class:`GradientCorrectionMatrix`, exact for a linear pressure field on any
     particle arrangement.
 
+    With ``incremental`` the solution ``ps`` is the increment φ of the incremental
+    projection and the pressure becomes pⁿ⁺¹ = pⁿ + φ; in the predictor (after
+    :class:`PredictorPressureSolution`) the same equation gives −∇pⁿ/ρ.
+
     Properties: ``d_au, d_av, d_aw, d_p, d_ps, d_rho, d_theta, d_rhor, d_dint, d_lmat``,
-    ``s_ps, s_m, s_rho, s_theta, s_rhor, s_dint``; stores the solution in ``p``.
+    ``s_ps, s_m, s_rho, s_theta, s_rhor, s_dint``; stores the pressure in ``p``.
     """
 
-    def __init__(self, dest, sources, volume_form=0, corrected=0):
+    def __init__(self, dest, sources, volume_form=0, corrected=0, incremental=0):
         self.volume_form = int(volume_form)
         self.corrected = int(corrected)
+        self.incremental = int(incremental)
         super().__init__(dest, sources)
 
     def initialize(self, d_idx, d_au, d_av, d_aw, d_p, d_ps):
         d_au[d_idx] = 0.0
         d_av[d_idx] = 0.0
         d_aw[d_idx] = 0.0
-        d_p[d_idx] = d_ps[d_idx]
+        if self.incremental == 1:
+            d_p[d_idx] += d_ps[d_idx]
+        else:
+            d_p[d_idx] = d_ps[d_idx]
 
     def _get_helpers_(self):
         return [interface_pair_density]
@@ -448,7 +538,7 @@ class ProjectionPressureAcceleration(Equation):
     def loop(self, d_idx, d_au, d_av, d_aw, d_ps, d_rho, d_theta, d_rhor, d_dint, s_idx,
              s_ps, s_m, s_rho, s_theta, s_rhor, s_dint, DWIJ):
         if self.volume_form == 1:
-            rs = 2.0 * interface_pair_density(d_rho[d_idx], s_rho[s_idx], d_rhor[d_idx],
+            rs = 2.0 * interface_pair_density(d_rhor[d_idx], s_rhor[s_idx], d_rhor[d_idx],
                                               s_rhor[s_idx], d_dint[d_idx], s_dint[s_idx])
             fac = -4.0 * (s_ps[s_idx] - d_ps[d_idx]) / (
                 (d_theta[d_idx] + s_theta[s_idx]) * rs)

@@ -40,6 +40,8 @@ from ``p`` for the projection and from ``pc`` = p* for the density correction),
 (r·z, α, β or the mean of b, ‖b‖, residual, iterations, 2 spare) and ``ppe``
 (iterations and residual of the last projection and density solves).
 """
+from math import sqrt
+
 import numpy
 from compyle.api import declare
 from pysph.sph.equation import Equation
@@ -68,6 +70,23 @@ def interface_pair_density(rpa=1.0, rpb=1.0, rra=1.0, rrb=1.0, da=-1.0, db=-1.0)
     if rra != rrb and da >= 0.0 and db >= 0.0 and da + db > 0.0:
         f = da / (da + db)
     return f * rpa + (1.0 - f) * rpb
+
+
+def cg_start_reduce(dst, stride, bnorm_floor):
+    """The CG start's reductions: r·z to ``cg[0]``, max(‖b‖, ``bnorm_floor``) to
+    ``cg[3]`` (the residual's norm), the iteration count reset; a particle with more PPE
+    neighbours than the ``stride`` stored slots is an error."""
+    from mpsph.equations.reduction import real_max, real_sum
+    nmax = real_max(dst, 'nnz')
+    if nmax > stride:
+        raise RuntimeError(
+            f"mpsph: a particle has {nmax} PPE neighbours, more than the "
+            f"stored {stride} (raise the scheme's ppe_stride)")
+    dst.cg[0] = real_sum(dst, 'rz')
+    dst.cg[3] = max(numpy.sqrt(real_sum(dst, 'r2')), bnorm_floor)
+    dst.cg[5] = 0.0
+    if dst.gpu is not None:
+        dst.gpu.push('cg')
 
 
 # length of the 'cg' constant of the fluid array: r·z, α, β (or the mean of b), ‖b‖,
@@ -160,23 +179,9 @@ class PPEStart(Equation):
         d_r2[d_idx] = d_rhs[d_idx] * d_rhs[d_idx]
 
     def reduce(self, dst, t, dt):
-        rz = declare('object')
-        r2 = declare('object')
-        nmax = declare('object')
         # imported here: the generated Cython module holds this method, not this module
-        from mpsph.equations.reduction import real_max, real_sum
-        nmax = real_max(dst, 'nnz')
-        if nmax > self.stride:
-            raise RuntimeError(
-                f"mpsph: a particle has {nmax} PPE neighbours, more than the "
-                f"stored {self.stride} (raise the scheme's ppe_stride)")
-        rz = real_sum(dst, 'rz')
-        r2 = real_sum(dst, 'r2')
-        dst.cg[0] = rz
-        dst.cg[3] = numpy.sqrt(r2)
-        dst.cg[5] = 0.0
-        if dst.gpu is not None:
-            dst.gpu.push('cg')
+        from mpsph.equations.pcg import cg_start_reduce
+        cg_start_reduce(dst, self.stride, 0.0)
 
 
 class PPEMeanFreeRHS(Equation):
@@ -322,3 +327,277 @@ class MirrorGhostCopy(Equation):
             d_ps[d_idx] = d_ps[i]
             d_pk[d_idx] = d_pk[i]
             d_rhop[d_idx] = d_rhop[i]
+
+
+
+class ExactProjectionVelocity(Equation):
+    r"""**Exact projection, right-hand side part 1: U_a = m_a L_aᵀ u*_a / δt** (no loop)
+
+    The exact projection's divergence is the adjoint of its gradient
+    (:class:`ExactPPEStart`); this is the mass-weighted velocity it takes. Starts the
+    solution at 0 and sets ρ^p = ρ^r. Properties: ``d_gpx, d_gpy, d_gpz, d_m, d_u, d_v,
+    d_w, d_lmat, d_ps, d_rhop, d_rhor``.
+    """
+
+    def __init__(self, dest, sources, corrected=0):
+        self.corrected = int(corrected)
+        super().__init__(dest, sources)
+
+    def initialize(self, d_idx, d_gpx, d_gpy, d_gpz, d_m, d_u, d_v, d_w, d_lmat, d_ps,
+                   d_rhop, d_rhor, dt):
+        b = declare('int')
+        f = d_m[d_idx] / dt
+        x = f * d_u[d_idx]
+        y = f * d_v[d_idx]
+        z = f * d_w[d_idx]
+        o0 = x
+        o1 = y
+        o2 = z
+        if self.corrected == 1:
+            b = 9 * d_idx
+            o0 = d_lmat[b + 0] * x + d_lmat[b + 3] * y + d_lmat[b + 6] * z
+            o1 = d_lmat[b + 1] * x + d_lmat[b + 4] * y + d_lmat[b + 7] * z
+            o2 = d_lmat[b + 2] * x + d_lmat[b + 5] * y + d_lmat[b + 8] * z
+        d_gpx[d_idx] = o0
+        d_gpy[d_idx] = o1
+        d_gpz[d_idx] = o2
+        d_ps[d_idx] = 0.0
+        d_rhop[d_idx] = d_rhor[d_idx]
+
+
+class MirrorGhostVectorCopy(Equation):
+    """**Ghosts take their original's U** (``gpx, gpy, gpz``) between the two halves of
+    the exact operator. ``real=False`` group. Properties: ``d_tag, d_orig, d_gpx, d_gpy,
+    d_gpz``."""
+
+    def initialize(self, d_idx, d_tag, d_orig, d_gpx, d_gpy, d_gpz):
+        i = declare('int')
+        if d_tag[d_idx] != 0:
+            i = d_orig[d_idx]
+            d_gpx[d_idx] = d_gpx[i]
+            d_gpy[d_idx] = d_gpy[i]
+            d_gpz[d_idx] = d_gpz[i]
+
+
+class ExactPPEStart(Equation):
+    r"""**Exact projection: the PPE K = A*A, its right-hand side and CG start**
+
+    The projection's gradient (:class:`mpsph.equations.isph.ProjectionPressureAcceleration`
+    in its volume form, with the kernel-gradient correction L_a where ``corrected``)
+
+    .. math::
+
+        A_a(p) = \mathbf{L}_a\sum_b \mathbf{e}_{ab}(p_b - p_a), \qquad
+        \mathbf{e}_{ab} = \frac{4\,\nabla_a W_{ab}}{(\Theta_a + \Theta_b)\,2\bar\rho_{ab}},
+
+    and its adjoint in the kinetic-energy product ⟨u, v⟩ = Σ m_a u_a·v_a,
+
+    .. math::
+
+        (A^*\mathbf{u})_a = -\sum_b \mathbf{e}_{ab}\cdot(\mathbf{U}_b + \mathbf{U}_a),
+        \qquad \mathbf{U}_a = m_a \mathbf{L}_a^T\mathbf{u}_a,
+
+    make the projection K p = A*(u*)/δt, uⁿ⁺¹ = u* − δt A(p) exact: A*(uⁿ⁺¹) = 0 to the
+    solver's tolerance, uⁿ⁺¹ the m-orthogonal projection of u* (its kinetic energy never
+    grows, on any arrangement and at any density ratio), and a force that is A of a
+    scalar leaves no velocity (the balanced-force property, Francois et al. 2006, J.
+    Comput. Phys. 213:141). The approximate projection's K (:class:`PPEStart`, the
+    Laplacian of Cummins & Rudman) is not A*A off the lattice: measured, repeated
+    steps of a two-layer 1000:1 set jittered by 0.1Δx at fixed positions grow
+    without bound. Cost: two sparse products per CG iteration instead of one.
+
+    Stores e_ab (``kvec``, 3 per slot) and the neighbour indices (``kcol``, ``nnz``),
+    the right-hand side b_a = A*(u*/δt) from ``gpx, gpy, gpz`` (set by
+    :class:`ExactProjectionVelocity` and copied to ghosts), and the Jacobi
+    preconditioner D_a = Σ_b m_b |L_b e_ab|² + m_a |L_a Σ_b e_ab|² (K's diagonal).
+    Starts CG from p = 0. The solve stops at ‖r‖ < ``tolerance``·‖b‖ or at round-off,
+    ‖r‖ < 1e-12 ‖b̂‖ with b̂_a = Σ_b |e_ab|(|U_b| + |U_a|), the size of b's terms: a u*
+    that is already divergence-free has a b of round-off, whose near-null modes CG
+    would otherwise amplify (measured: repeated projections at fixed positions
+    diverged on the third). Properties as :class:`PPEStart` and ``d_kvec, d_gpx,
+    d_gpy, d_gpz, d_esx, d_esy, d_esz, d_bsc, d_lmat, d_m``, ``s_gpx, s_gpy, s_gpz,
+    s_lmat, s_m``.
+
+    Parameters
+    ----------
+    stride : int
+        Stored neighbours per particle.
+    corrected : int
+        1: the gradient takes the kernel-gradient correction L_a (``lmat``).
+    tolerance : float
+        The solve's relative residual (that of :class:`PPEUpdateSolution`).
+    """
+
+    def __init__(self, dest, sources, stride, corrected=0, tolerance=1e-4):
+        self.stride = stride
+        self.corrected = int(corrected)
+        self.tolerance = tolerance
+        super().__init__(dest, sources)
+
+    def _get_helpers_(self):
+        return [interface_pair_density]
+
+    def initialize(self, d_idx, d_rhs, d_diagk, d_nnz, d_esx, d_esy, d_esz, d_bsc):
+        d_rhs[d_idx] = 0.0
+        d_bsc[d_idx] = 0.0
+        d_diagk[d_idx] = 0.0
+        d_nnz[d_idx] = 0
+        d_esx[d_idx] = 0.0
+        d_esy[d_idx] = 0.0
+        d_esz[d_idx] = 0.0
+
+    def loop(self, d_idx, d_rhs, d_diagk, d_nnz, d_kvec, d_kcol, d_theta, d_rhor, d_dint,
+             d_gpx, d_gpy, d_gpz, d_esx, d_esy, d_esz, d_bsc, s_idx, s_theta, s_rhor,
+             s_dint, s_gpx, s_gpy, s_gpz, s_lmat, s_m, DWIJ):
+        k, b = declare('int', 2)
+        rs = 2.0 * interface_pair_density(d_rhor[d_idx], s_rhor[s_idx], d_rhor[d_idx],
+                                          s_rhor[s_idx], d_dint[d_idx], s_dint[s_idx])
+        w = 4.0 / ((d_theta[d_idx] + s_theta[s_idx]) * rs)
+        ex = w * DWIJ[0]
+        ey = w * DWIJ[1]
+        ez = w * DWIJ[2]
+        d_rhs[d_idx] -= (ex * (s_gpx[s_idx] + d_gpx[d_idx]) + ey * (s_gpy[s_idx] + d_gpy[d_idx])
+                         + ez * (s_gpz[s_idx] + d_gpz[d_idx]))
+        d_bsc[d_idx] += sqrt(ex * ex + ey * ey + ez * ez) * (
+            sqrt(s_gpx[s_idx] * s_gpx[s_idx] + s_gpy[s_idx] * s_gpy[s_idx]
+                 + s_gpz[s_idx] * s_gpz[s_idx])
+            + sqrt(d_gpx[d_idx] * d_gpx[d_idx] + d_gpy[d_idx] * d_gpy[d_idx]
+                   + d_gpz[d_idx] * d_gpz[d_idx]))
+        o0 = ex
+        o1 = ey
+        o2 = ez
+        if self.corrected == 1:
+            b = 9 * s_idx
+            o0 = s_lmat[b + 0] * ex + s_lmat[b + 1] * ey + s_lmat[b + 2] * ez
+            o1 = s_lmat[b + 3] * ex + s_lmat[b + 4] * ey + s_lmat[b + 5] * ez
+            o2 = s_lmat[b + 6] * ex + s_lmat[b + 7] * ey + s_lmat[b + 8] * ez
+        d_diagk[d_idx] += s_m[s_idx] * (o0 * o0 + o1 * o1 + o2 * o2)
+        d_esx[d_idx] += ex
+        d_esy[d_idx] += ey
+        d_esz[d_idx] += ez
+        k = d_nnz[d_idx]
+        if k < self.stride:
+            d_kvec[3 * (d_idx * self.stride + k)] = ex
+            d_kvec[3 * (d_idx * self.stride + k) + 1] = ey
+            d_kvec[3 * (d_idx * self.stride + k) + 2] = ez
+            d_kcol[d_idx * self.stride + k] = s_idx
+        d_nnz[d_idx] += 1
+
+    def post_loop(self, d_idx, d_rhs, d_diagk, d_esx, d_esy, d_esz, d_lmat, d_m, d_rr,
+                  d_zz, d_pk, d_rz, d_r2, d_bsc):
+        b = declare('int')
+        x = d_esx[d_idx]
+        y = d_esy[d_idx]
+        z = d_esz[d_idx]
+        o0 = x
+        o1 = y
+        o2 = z
+        if self.corrected == 1:
+            b = 9 * d_idx
+            o0 = d_lmat[b + 0] * x + d_lmat[b + 1] * y + d_lmat[b + 2] * z
+            o1 = d_lmat[b + 3] * x + d_lmat[b + 4] * y + d_lmat[b + 5] * z
+            o2 = d_lmat[b + 6] * x + d_lmat[b + 7] * y + d_lmat[b + 8] * z
+        d_diagk[d_idx] += d_m[d_idx] * (o0 * o0 + o1 * o1 + o2 * o2)
+        r = d_rhs[d_idx]
+        d_rr[d_idx] = r
+        z = 0.0
+        if d_diagk[d_idx] > 1e-300:
+            z = r / d_diagk[d_idx]
+        d_zz[d_idx] = z
+        d_pk[d_idx] = z
+        d_rz[d_idx] = r * z
+        d_r2[d_idx] = r * r
+        d_bsc[d_idx] = d_bsc[d_idx] * d_bsc[d_idx]
+
+    def reduce(self, dst, t, dt):
+        b2 = declare('object')
+        from mpsph.equations.pcg import cg_start_reduce
+        from mpsph.equations.reduction import real_sum
+        b2 = real_sum(dst, 'bsc')
+        # the residual's norm: ‖b‖, or the round-off of b's terms where that is larger
+        cg_start_reduce(dst, self.stride, 1e-12 * numpy.sqrt(b2) / self.tolerance)
+
+
+class ExactGradientProduct(Equation):
+    r"""**Exact PPE product, half 1: U_a = m_a L_aᵀ A_a(d)** (the stored e_ab of
+    :class:`ExactPPEStart`; no neighbour search). Sources: None. Properties: ``d_pk,
+    d_gpx, d_gpy, d_gpz, d_nnz, d_kvec, d_kcol, d_lmat, d_m``."""
+
+    def __init__(self, dest, sources, stride, corrected=0):
+        self.stride = stride
+        self.corrected = int(corrected)
+        super().__init__(dest, sources)
+
+    def post_loop(self, d_idx, d_pk, d_gpx, d_gpy, d_gpz, d_nnz, d_kvec, d_kcol, d_lmat,
+                  d_m):
+        k, n, j, base, b = declare('int', 5)
+        n = d_nnz[d_idx]
+        if n > self.stride:
+            n = self.stride
+        base = d_idx * self.stride
+        da = d_pk[d_idx]
+        gx = 0.0
+        gy = 0.0
+        gz = 0.0
+        for k in range(n):
+            j = d_kcol[base + k]
+            dd = d_pk[j] - da
+            gx += d_kvec[3 * (base + k)] * dd
+            gy += d_kvec[3 * (base + k) + 1] * dd
+            gz += d_kvec[3 * (base + k) + 2] * dd
+        ma = d_m[d_idx]
+        x = ma * gx
+        y = ma * gy
+        z = ma * gz
+        o0 = x
+        o1 = y
+        o2 = z
+        if self.corrected == 1:
+            b = 9 * d_idx
+            x = d_lmat[b + 0] * gx + d_lmat[b + 1] * gy + d_lmat[b + 2] * gz
+            y = d_lmat[b + 3] * gx + d_lmat[b + 4] * gy + d_lmat[b + 5] * gz
+            z = d_lmat[b + 6] * gx + d_lmat[b + 7] * gy + d_lmat[b + 8] * gz
+            x *= ma
+            y *= ma
+            z *= ma
+            o0 = d_lmat[b + 0] * x + d_lmat[b + 3] * y + d_lmat[b + 6] * z
+            o1 = d_lmat[b + 1] * x + d_lmat[b + 4] * y + d_lmat[b + 7] * z
+            o2 = d_lmat[b + 2] * x + d_lmat[b + 5] * y + d_lmat[b + 8] * z
+        d_gpx[d_idx] = o0
+        d_gpy[d_idx] = o1
+        d_gpz[d_idx] = o2
+
+
+class ExactDivergenceProduct(Equation):
+    r"""**Exact PPE product, half 2: q_a = −Σ_b e_ab·(U_b + U_a) = (A*A d)_a and the step
+    length α = r·z / d·q.** Sources: None. Properties: ``d_pk, d_qq, d_dq, d_gpx, d_gpy,
+    d_gpz, d_nnz, d_kvec, d_kcol``; constant ``d_cg``."""
+
+    def __init__(self, dest, sources, stride):
+        self.stride = stride
+        super().__init__(dest, sources)
+
+    def post_loop(self, d_idx, d_pk, d_qq, d_dq, d_gpx, d_gpy, d_gpz, d_nnz, d_kvec, d_kcol):
+        k, n, j, base = declare('int', 4)
+        n = d_nnz[d_idx]
+        if n > self.stride:
+            n = self.stride
+        base = d_idx * self.stride
+        q = 0.0
+        for k in range(n):
+            j = d_kcol[base + k]
+            q -= (d_kvec[3 * (base + k)] * (d_gpx[j] + d_gpx[d_idx])
+                  + d_kvec[3 * (base + k) + 1] * (d_gpy[j] + d_gpy[d_idx])
+                  + d_kvec[3 * (base + k) + 2] * (d_gpz[j] + d_gpz[d_idx]))
+        d_qq[d_idx] = q
+        d_dq[d_idx] = d_pk[d_idx] * q
+
+    def reduce(self, dst, t, dt):
+        dq = declare('object')
+        from mpsph.equations.reduction import real_sum
+        dq = real_sum(dst, 'dq')
+        dst.cg[1] = 0.0
+        if dq > 0.0:
+            dst.cg[1] = dst.cg[0] / dq
+        if dst.gpu is not None:
+            dst.gpu.push('cg')

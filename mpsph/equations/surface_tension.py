@@ -12,7 +12,10 @@ References
 
 The normals they differentiate are :mod:`mpsph.equations.interface`'s.
 """
+from compyle.api import declare
 from pysph.sph.equation import Equation
+
+from mpsph.equations.pcg import interface_pair_density
 
 
 class CurvatureRenormalized(Equation):
@@ -204,3 +207,89 @@ class SurfaceForceCSF(Equation):
             d_au[d_idx] += fac * d_nhx[d_idx]
             d_av[d_idx] += fac * d_nhy[d_idx]
             d_aw[d_idx] += fac * d_nhz[d_idx]
+
+
+class SurfaceForceProjectionForm(Equation):
+    r"""**CSF force in the projection gradient's own form: a balanced force** (mpsph's own)
+
+    The CSF force σκ∇c/ρ [Brackbill1992]_ with ∇c/ρ written as the gradient A of the
+    incompressible projection (:class:`mpsph.equations.isph.ProjectionPressureAcceleration`,
+    volume form, with the kernel-gradient correction L_a where ``corrected``):
+
+    .. math::
+
+        \frac{d\mathbf{u}_a}{dt} \mathrel{+}= \sigma\kappa_a\,\mathbf{L}_a\sum_b
+        \frac{4\,(c_b - c_a)}{(\Theta_a + \Theta_b)\,2\bar\rho_{ab}}\nabla_a W_{ab}
+        \quad (N_a = 1),
+
+    c the colour (1 in the first phase), ρ̄_ab the pair's density along its segment
+    (:func:`mpsph.equations.pcg.interface_pair_density`). Why: the pressure
+    p = p_0 + σκc then balances the force exactly for a uniform κ, the balanced-force
+    principle of Francois et al. (2006, J. Comput. Phys. 213:141); with the exact
+    projection (:class:`mpsph.equations.pcg.ExactPPEStart`) such a force leaves no
+    velocity at all, and only κ's variation along the interface drives a flow. The
+    density weighting is that of the pressure term (no Brackbill scaling). κ_a is
+    :class:`CurvatureRenormalized`'s (in a group before) or, with ``smoothed``,
+    :class:`CurvatureSmoothing`'s ``ksm``.
+
+    Parameters
+    ----------
+    sigma : float
+        Surface tension coefficient.
+    corrected : int
+        1: the kernel-gradient correction L_a (``lmat``) as the projection's gradient.
+    smoothed : bool
+        Use the smoothed curvature ``ksm``.
+
+    Properties: ``d_au, d_av, d_aw``, ``d_stx, d_sty, d_stz`` (scratch), ``d_color,
+    d_theta, d_rhor, d_dint, d_kappa, d_ksm, d_nflag, d_lmat``, ``s_color, s_theta, s_rhor,
+    s_dint``.
+    """
+
+    def __init__(self, dest, sources, sigma, corrected=0, smoothed=False):
+        self.sigma = sigma
+        self.corrected = int(corrected)
+        self.smoothed = 1 if smoothed else 0
+        super().__init__(dest, sources)
+
+    def _get_helpers_(self):
+        return [interface_pair_density]
+
+    def initialize(self, d_idx, d_stx, d_sty, d_stz):
+        d_stx[d_idx] = 0.0
+        d_sty[d_idx] = 0.0
+        d_stz[d_idx] = 0.0
+
+    def loop(self, d_idx, d_stx, d_sty, d_stz, d_color, d_theta, d_rhor, d_dint, s_idx,
+             s_color, s_theta, s_rhor, s_dint, DWIJ):
+        dc = s_color[s_idx] - d_color[d_idx]
+        if dc != 0.0:
+            rs = 2.0 * interface_pair_density(d_rhor[d_idx], s_rhor[s_idx], d_rhor[d_idx],
+                                              s_rhor[s_idx], d_dint[d_idx], s_dint[s_idx])
+            fac = 4.0 * dc / ((d_theta[d_idx] + s_theta[s_idx]) * rs)
+            d_stx[d_idx] += fac * DWIJ[0]
+            d_sty[d_idx] += fac * DWIJ[1]
+            d_stz[d_idx] += fac * DWIJ[2]
+
+    def post_loop(self, d_idx, d_au, d_av, d_aw, d_stx, d_sty, d_stz, d_kappa, d_ksm,
+                  d_nflag, d_lmat):
+        b = declare('int')
+        if d_nflag[d_idx] > 0.5:
+            kappa = d_kappa[d_idx]
+            if self.smoothed == 1:
+                kappa = d_ksm[d_idx]
+            x = d_stx[d_idx]
+            y = d_sty[d_idx]
+            z = d_stz[d_idx]
+            if self.corrected == 1:
+                b = 9 * d_idx
+                x = d_lmat[b + 0] * d_stx[d_idx] + d_lmat[b + 1] * d_sty[d_idx] + \
+                    d_lmat[b + 2] * d_stz[d_idx]
+                y = d_lmat[b + 3] * d_stx[d_idx] + d_lmat[b + 4] * d_sty[d_idx] + \
+                    d_lmat[b + 5] * d_stz[d_idx]
+                z = d_lmat[b + 6] * d_stx[d_idx] + d_lmat[b + 7] * d_sty[d_idx] + \
+                    d_lmat[b + 8] * d_stz[d_idx]
+            fac = self.sigma * kappa
+            d_au[d_idx] += fac * x
+            d_av[d_idx] += fac * y
+            d_aw[d_idx] += fac * z

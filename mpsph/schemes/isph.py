@@ -39,12 +39,18 @@ from mpsph.equations.heat import (ThermalDilatationRHS, ThermalReferenceDensity,
                                   WallTemperatureDirichlet)
 from mpsph.equations.isph import (
     DensityCorrectionDisplacement, DensityDeficitRHS, GradientCorrectionMatrix,
-    MirrorGhostDensity, PhaseInterfaceDistance, PhaseInterfaceNormal,
-    PredictorAccelerationReset, ProjectionPressureAcceleration, VelocityDivergenceRHS,
+    MirrorGhostDensity, MirrorGhostInterfaceDistance, MirrorGhostNormalCopy,
+    PhaseInterfaceDistance, PhaseInterfaceNormal,
+    PredictorAccelerationReset, PredictorPressureSolution, ProjectionPressureAcceleration, VelocityDivergenceRHS,
     WallNeumannDivergenceRHS, WallNeumannPressureGradient)
-from mpsph.equations.pcg import (CG_SIZE, MirrorGhostCopy, PPEMeanFreeRHS,
+from mpsph.equations.pcg import (CG_SIZE, ExactDivergenceProduct, ExactGradientProduct,
+                                 ExactPPEStart, ExactProjectionVelocity, MirrorGhostCopy,
+                                 MirrorGhostVectorCopy, PPEMeanFreeRHS,
                                  PPEOperatorProduct, PPEStart, PPEUpdateDirection,
                                  PPEUpdateSolution)
+from mpsph.equations.interface import ColorGradientNumberDensity, UnitNormalThreshold
+from mpsph.equations.surface_tension import (CurvatureRenormalized, CurvatureSmoothing,
+                                              SurfaceForceCSF, SurfaceForceProjectionForm)
 from mpsph.equations.shifting import FickianShiftDisplacement, ShiftTaylorCorrection
 from mpsph.equations.momentum import (
     BodyAcceleration, ViscousForceHarmonicMean, ViscousForceWallNoSlip)
@@ -60,6 +66,7 @@ CORRECTIONS = ('single', 'double')
 # Lind et al. (2012)'s Fickian shifting coefficient A, the cavities' default
 LIND_SHIFT = 2.0
 WALL_MODELS = ('dummy', 'ghost')
+CSF_FORMS = ('balanced', 'brackbill')
 
 OUTPUT_PROPS = ['x', 'y', 'z', 'u', 'v', 'w', 'rho', 'm', 'h', 'p', 'theta', 'pid',
                 'gid', 'tag', 'T']
@@ -119,16 +126,42 @@ class ISPHProjectionScheme(MpsphScheme):
         PPE's scalar products run over one array): each particle carries its phase's
         ρ0 (``rhor``), μ and index (``phase``), :meth:`make_fluid_array` takes the
         index. The operators then weight pairs by volumes and the pair's mean
-        density (``volume_form`` of :mod:`mpsph.equations.pcg` and
-        :mod:`mpsph.equations.isph`); ``rho0``/``mu`` are the first phase's and the
-        sound speeds are unused. Dummy walls, no heat, no shift.
+        density along its segment (``volume_form`` of :mod:`mpsph.equations.pcg`
+        and :mod:`mpsph.equations.isph`); ``rho0``/``mu`` are the first phase's and
+        the sound speeds are unused. Dummy walls, no heat, no shift.
+    incremental : bool or None
+        The incremental projection (u* carries −∇pⁿ/ρ, the PPE solves for the
+        increment: :class:`mpsph.equations.isph.PredictorPressureSolution`); None
+        (default): on with several phases, off otherwise (the single-phase cases'
+        recorded form).
+    exact_projection : bool
+        The PPE K = A*A of the projection's own gradient A and its adjoint
+        (:class:`mpsph.equations.pcg.ExactPPEStart`): uⁿ⁺¹ is the kinetic-energy
+        orthogonal projection of u*, at the cost of two sparse products per CG
+        iteration. Several phases, no walls (periodic boxes).
+    sigma : float
+        Surface tension between the first two phases (>= 0; two phases): the colour
+        gradient, unit normal and curvature of the WCSPH scheme
+        (:mod:`mpsph.equations.interface`, :mod:`mpsph.equations.surface_tension`)
+        and the CSF force in the form ``csf``.
+    csf : str
+        'balanced' (:class:`mpsph.equations.surface_tension.SurfaceForceProjectionForm`,
+        the projection gradient's own form) or 'brackbill' (``SurfaceForceCSF``,
+        σκn/⟨ρ⟩).
+    curvature_smoothing : bool
+        The force takes the interface-weighted Shepard average of κ (one neighbour
+        pass more).
+    normal_epsilon : float
+        Threshold on |n|h for a reliable normal, (0, 1).
     """
 
     name = 'isph'
     core_params = dict(rho0=1.0, mu=0.0, u_ref=1.0, correction='double', wall_model='dummy',
                        gravity=(0.0, 0.0, 0.0), kernel='QuinticSpline', hdx=1.0, cfl=0.25,
                        tolerance=1e-4, max_iterations=2000, thermal=None, ppe_stride=None,
-                       shift=0.0, phases=None, periodic=False)
+                       shift=0.0, phases=None, periodic=False,
+                       incremental=None, exact_projection=False, sigma=0.0,
+                       csf='balanced', curvature_smoothing=False, normal_epsilon=0.02)
 
     def __init__(self, fluid='fluid', walls=(), dim=2, dx=None, **kw):
         self.fluid = fluid
@@ -165,6 +198,20 @@ class ISPHProjectionScheme(MpsphScheme):
                     "density correction drives ρ to ρ0(1 − β(T − T0)))")
         if self.phases is not None:
             self.check_phases()
+        self.exact_projection = bool(self.exact_projection)
+        check_non_negative('sigma', self.sigma)
+        check_choice('csf', self.csf, CSF_FORMS)
+        check_range('normal_epsilon', self.normal_epsilon, lo=0.0, hi=1.0, lo_open=True,
+                    hi_open=True)
+        self.curvature_smoothing = bool(self.curvature_smoothing)
+        if self.sigma > 0 and (self.phases is None or len(self.phases) != 2):
+            raise ParameterError("mpsph: ISPH surface tension (sigma > 0) takes two phases")
+        if self.exact_projection and (self.phases is None or self.walls
+                                      or self.wall_model == 'ghost'):
+            raise ParameterError(
+                "mpsph: ISPH exact_projection takes several phases and no walls (a "
+                f"periodic box; got phases={self.phases is not None}, walls={self.walls}, "
+                f"wall_model={self.wall_model!r})")
         # resolved anew on every configure (a later hdx or dim changes the default)
         stride = self.default_ppe_stride() if self.ppe_stride is None else self.ppe_stride
         self.stride = int(check_range('ppe_stride', stride, lo=8, hi=2000))
@@ -185,6 +232,14 @@ class ISPHProjectionScheme(MpsphScheme):
                                      f"no heat and no shift (got {what})")
         self.rho0 = self.phases[0].rho0
         self.mu = self.phases[0].mu
+
+    @property
+    def incremental_projection(self):
+        """Whether the step is the incremental projection (``incremental``; None: with
+        the exact projection)."""
+        if self.incremental is None:
+            return self.exact_projection
+        return bool(self.incremental)
 
     @property
     def volume_form(self):
@@ -220,6 +275,9 @@ class ISPHProjectionScheme(MpsphScheme):
         th = self.thermal
         if th is not None:
             lim['thermal'] = th.dt_limit(h, self.rho0)
+        if self.sigma > 0:
+            rho_bar = 0.5 * (self.phases[0].rho0 + self.phases[1].rho0)
+            lim['capillary'] = 0.25 * math.sqrt(rho_bar * h ** 3 / (2 * math.pi * self.sigma))
         return lim
 
     def thermal_values(self, coords):
@@ -241,6 +299,9 @@ class ISPHProjectionScheme(MpsphScheme):
                            help='ISPH: cap on PCG iterations per solve.')
         group.add_argument('--cfl', type=float, default=None,
                            help='ISPH: dt <= cfl*h/U, (0, 1].')
+        group.add_argument('--csf', choices=CSF_FORMS, default=None,
+                           help="ISPH: the CSF force's form, 'balanced' (the projection "
+                                "gradient's, default) or 'brackbill' (σκn/<ρ>).")
         group.add_argument('--shift', type=float, default=None,
                            help='ISPH: Fickian particle shifting coefficient A '
                                 '(Lind et al. 2012: 2), 0 (off) .. 10.')
@@ -248,7 +309,8 @@ class ISPHProjectionScheme(MpsphScheme):
     def core_option_names(self):
         # --dt-factor: the common option (defined by the WCSPH scheme where a case
         # offers both)
-        return ('correction', 'tolerance', 'max_iterations', 'cfl', 'shift', 'dt_factor')
+        return ('correction', 'tolerance', 'max_iterations', 'cfl', 'shift', 'dt_factor',
+                'csf', 'curvature_smoothing')
 
     # -- particles -------------------------------------------------------
     def make_fluid_array(self, phase=None, **coords):
@@ -266,7 +328,7 @@ class ISPHProjectionScheme(MpsphScheme):
                                      f"{len(self.phases) - 1}")
             rho0 = np.array([p.rho0 for p in self.phases])[k]
             mu = np.array([p.mu for p in self.phases])[k]
-            extra = dict(phase=k.astype(float))
+            extra = dict(phase=k.astype(float), color=(k == 0).astype(float))
         values = dict(m=rho0 * self.dx ** self.dim, h=self.h, rho=rho0,
                       mu=mu, theta=1.0 / self.dx ** self.dim, rhor=rho0, **extra)
         values.update(self.thermal_values(coords))
@@ -282,11 +344,12 @@ class ISPHProjectionScheme(MpsphScheme):
         their count ``nnz`` and the mirror ghosts' originals ``orig`` (integers)."""
         if pa.name != self.fluid:
             return
-        for prop, kind, stride in (('kcoef', 'double', self.stride),
-                                   ('kcol', 'int', self.stride), ('nnz', 'int', 1),
-                                   ('orig', 'int', 1), ('gradv', 'double', 9),
-                                   ('lmat', 'double', 9),
-                                   ('gradt', 'double', 3)):
+        typed = [('kcoef', 'double', self.stride), ('kcol', 'int', self.stride),
+                 ('nnz', 'int', 1), ('orig', 'int', 1), ('gradv', 'double', 9),
+                 ('lmat', 'double', 9), ('gradt', 'double', 3)]
+        if self.exact_projection:
+            typed.append(('kvec', 'double', 3 * self.stride))
+        for prop, kind, stride in typed:
             if prop not in pa.properties:
                 pa.add_property(prop, type=kind, stride=stride)
                 if prop == 'orig':
@@ -295,7 +358,7 @@ class ISPHProjectionScheme(MpsphScheme):
                     pa.gpu.add_prop(prop, pa.properties[prop])
 
     def required_props(self, name):
-        typed = {'kcoef', 'kcol', 'nnz', 'orig', 'gradv', 'gradt', 'lmat'}
+        typed = {'kcoef', 'kcol', 'nnz', 'orig', 'gradv', 'gradt', 'lmat', 'kvec'}
         return [p for p in super().required_props(name) if p not in typed]
 
     def constants(self, name):
@@ -304,7 +367,8 @@ class ISPHProjectionScheme(MpsphScheme):
     def output_props(self, name):
         if name != self.fluid:
             return OUTPUT_PROPS + ['ug', 'vg', 'wg']
-        return OUTPUT_PROPS + ['qw'] + (['phase', 'mu'] if self.phases is not None else [])
+        extra = ['phase', 'mu'] if self.phases is not None else []
+        return OUTPUT_PROPS + ['qw'] + extra + (['kappa'] if self.sigma > 0 else [])
 
     # -- solver and equations -------------------------------------------
     def steppers(self):
@@ -323,31 +387,55 @@ class ISPHProjectionScheme(MpsphScheme):
         self.make_solver(integrator_cls, self.steppers(), kernel=kernel,
                          extra_steppers=extra_steppers, **kw)
 
-    def _ppe_groups(self, rhs_equations):
-        """The groups of one PPE solve after ``rhs_equations`` (which set rhs, rhop, ps)."""
+    def _cg_groups(self, head, start, product):
+        """The groups of one PCG solve: ``head`` (the right-hand side's groups), the
+        ``start`` equation, then the iteration of the operator's ``product`` groups,
+        the update of the solution and of the direction."""
         f = self.fluid
         ghost = self.copies_ghosts()
 
         def copy():
-            return Group(equations=[MirrorGhostCopy(dest=f, sources=None)], real=False)
+            return [Group(equations=[MirrorGhostCopy(dest=f, sources=None)], real=False)
+                    ] if ghost else []
 
-        groups = [Group(equations=rhs_equations),
-                  Group(equations=[PPEMeanFreeRHS(dest=f, sources=None)])]
-        if ghost:
-            groups.append(copy())
-        groups.append(Group(equations=[PPEStart(dest=f, sources=[f], stride=self.stride,
-                                                volume_form=self.volume_form)]))
-        body = [copy()] if ghost else []
-        body += [Group(equations=[PPEOperatorProduct(dest=f, sources=None,
-                                                     stride=self.stride)]),
-                 Group(equations=[PPEUpdateSolution(dest=f, sources=None,
-                                                    tolerance=self.tolerance)]),
-                 Group(equations=[PPEUpdateDirection(dest=f, sources=None)])]
-        groups.append(Group(equations=body, iterate=True, min_iterations=1,
-                            max_iterations=self.max_iterations))
-        if ghost:
-            groups.append(copy())
-        return groups
+        body = copy() + list(product) + [
+            Group(equations=[PPEUpdateSolution(dest=f, sources=None,
+                                               tolerance=self.tolerance)]),
+            Group(equations=[PPEUpdateDirection(dest=f, sources=None)])]
+        return list(head) + [Group(equations=[start]),
+                             Group(equations=body, iterate=True, min_iterations=1,
+                                   max_iterations=self.max_iterations)] + copy()
+
+    def _ppe_groups(self, rhs_equations):
+        """The groups of one PPE solve after ``rhs_equations`` (which set rhs, rhop, ps)."""
+        f = self.fluid
+        head = [Group(equations=rhs_equations),
+                Group(equations=[PPEMeanFreeRHS(dest=f, sources=None)])]
+        if self.copies_ghosts():
+            head.append(Group(equations=[MirrorGhostCopy(dest=f, sources=None)], real=False))
+        start = PPEStart(dest=f, sources=[f], stride=self.stride, volume_form=self.volume_form)
+        product = [Group(equations=[PPEOperatorProduct(dest=f, sources=None,
+                                                       stride=self.stride)])]
+        return self._cg_groups(head, start, product)
+
+    def _exact_ppe_groups(self):
+        """The groups of the exact projection's solve (its right-hand side included)."""
+        f = self.fluid
+        cor = int(self.hydrostatic())
+        def vcopy():
+            return [Group(equations=[MirrorGhostVectorCopy(dest=f, sources=None)],
+                          real=False)] if self.copies_ghosts() else []
+
+        head = [Group(equations=[ExactProjectionVelocity(dest=f, sources=None,
+                                                         corrected=cor)])] + vcopy()
+        start = ExactPPEStart(dest=f, sources=[f], stride=self.stride, corrected=cor,
+                              tolerance=self.tolerance)
+        product = [Group(equations=[ExactGradientProduct(dest=f, sources=None,
+                                                         stride=self.stride,
+                                                         corrected=cor)])] + vcopy() + [
+            Group(equations=[ExactDivergenceProduct(dest=f, sources=None,
+                                                    stride=self.stride)])]
+        return self._cg_groups(head, start, product)
 
     def _density_groups(self):
         f, walls = self.fluid, self.walls
@@ -394,12 +482,18 @@ class ISPHProjectionScheme(MpsphScheme):
         if self.phases is not None:
             eqs.append(PhaseInterfaceNormal(dest=f, sources=[f]))
         if self.hydrostatic():
-            eqs.append(GradientCorrectionMatrix(dest=f, sources=[f] + walls, dim=self.dim))
+            eqs.append(GradientCorrectionMatrix(dest=f, sources=[f] + walls, dim=self.dim,
+                                                volume_form=self.volume_form))
         if eqs:
             groups.append(Group(equations=eqs))
         if self.phases is not None:
             groups.append(Group(equations=[PhaseInterfaceDistance(
                 dest=f, sources=[f], lateral=1.5 * self.dx)]))
+            if (self.incremental_projection or self.sigma > 0) and self.copies_ghosts():
+                groups.append(Group(equations=[MirrorGhostInterfaceDistance(
+                    dest=f, sources=None)], real=False))
+        if self.sigma > 0:
+            groups += self._normal_groups()
         if walls:
             eqs = [WallExtrapolationAdami(dest=w, sources=[f], gx=gx, gy=gy, gz=gz)
                    for w in walls]
@@ -412,6 +506,12 @@ class ISPHProjectionScheme(MpsphScheme):
                     WallTemperatureDirichlet(dest=w, sources=[f])
                     for w in self.thermal.heated_walls]))
         eqs = [PredictorAccelerationReset(dest=f, sources=None)]
+        if self.incremental_projection:
+            # −∇pⁿ/ρ first: the correction L_a multiplies the whole sum of its group
+            groups.append(Group(equations=[PredictorPressureSolution(dest=f, sources=None)],
+                                real=False))
+            groups.append(Group(equations=self._gradient_equations(incremental=0)))
+            eqs = []
         if self.nu > 0:
             eqs.append(ViscousForceHarmonicMean(dest=f, sources=[f]))
             if walls:
@@ -420,28 +520,59 @@ class ISPHProjectionScheme(MpsphScheme):
             eqs += self.thermal.force_equations(f, self.gravity)
         elif gx or gy or gz:
             eqs.append(BodyAcceleration(dest=f, sources=None, gx=gx, gy=gy, gz=gz))
-        groups.append(Group(equations=eqs))
+        if self.sigma > 0:
+            eqs += self._surface_force_equations()
+        if eqs:
+            groups.append(Group(equations=eqs))
         return groups
+
+    def _normal_groups(self):
+        """The colour gradient and unit normal (and, smoothed, the raw curvature)."""
+        f = self.fluid
+        groups = [Group(equations=[
+            ColorGradientNumberDensity(dest=f, sources=[f], dim=self.dim),
+            UnitNormalThreshold(dest=f, sources=None, epsilon=self.normal_epsilon)])]
+        if self.copies_ghosts():
+            groups.append(Group(equations=[MirrorGhostNormalCopy(dest=f, sources=None)],
+                                real=False))
+        if self.curvature_smoothing:
+            # a ghost keeps the κ copied at the domain update (as in the WCSPH scheme)
+            groups.append(Group(equations=[CurvatureRenormalized(dest=f, sources=[f],
+                                                                 dim=self.dim)]))
+        return groups
+
+    def _surface_force_equations(self):
+        """κ (raw, or its smoothed average) and the CSF force, in the force group."""
+        f = self.fluid
+        smooth = self.curvature_smoothing
+        eqs = [CurvatureSmoothing(dest=f, sources=[f]) if smooth else
+               CurvatureRenormalized(dest=f, sources=[f], dim=self.dim)]
+        if self.csf == 'balanced':
+            eqs.append(SurfaceForceProjectionForm(dest=f, sources=[f], sigma=self.sigma,
+                                                  corrected=int(self.hydrostatic()),
+                                                  smoothed=smooth))
+        else:
+            rho_mean = 0.5 * (self.phases[0].rho0 + self.phases[1].rho0)
+            eqs.append(SurfaceForceCSF(dest=f, sources=None, sigma=self.sigma,
+                                       rho_mean=rho_mean, smoothed=smooth))
+        return eqs
 
     def get_equations(self):
         f, walls = self.fluid, self.walls
         stages = [self.predictor_equations()]
         neumann = self.neumann_walls()
-        gx, gy, gz = self.gravity
-        rhs = [VelocityDivergenceRHS(dest=f, sources=[f] if neumann else [f] + walls)]
+        inc = self.incremental_projection
+        # the increment's walls are homogeneous Neumann walls: u* carries ∇pⁿ
+        gx, gy, gz = (0.0, 0.0, 0.0) if inc else self.gravity
+        rhs = [VelocityDivergenceRHS(dest=f, sources=[f] if neumann else [f] + walls,
+                                     incremental=int(inc), volume_form=self.volume_form)]
         if neumann:
             rhs.append(WallNeumannDivergenceRHS(dest=f, sources=walls, gx=gx, gy=gy, gz=gz))
         th = self.thermal
         if th is not None and not th.boussinesq:
             rhs.append(ThermalDilatationRHS(dest=f, sources=None, beta=th.beta, T0=th.T0))
-        projection = self._ppe_groups(rhs)
-        gradient = [ProjectionPressureAcceleration(dest=f, sources=[f],
-                                                   volume_form=self.volume_form,
-                                                   corrected=int(self.hydrostatic()))]
-        if neumann:
-            gradient.append(WallNeumannPressureGradient(dest=f, sources=walls, gx=gx, gy=gy,
-                                                        gz=gz))
-        projection.append(Group(equations=gradient))
+        projection = self._exact_ppe_groups() if self.exact_projection else self._ppe_groups(rhs)
+        projection.append(Group(equations=self._gradient_equations(incremental=int(inc))))
         stages.append(projection)
         dens = []
         if self.correction == 'double':
@@ -456,6 +587,19 @@ class ISPHProjectionScheme(MpsphScheme):
         if dens:
             stages.append(dens)
         return name_groups(MultiStageEquations(stages), 'isph')
+
+    def _gradient_equations(self, incremental):
+        """−∇p/ρ of the projection (``incremental``: of the increment φ, whose walls
+        carry no hydrostatic support), with the Neumann walls' support under gravity."""
+        f = self.fluid
+        eqs = [ProjectionPressureAcceleration(dest=f, sources=[f], volume_form=self.volume_form,
+                                              corrected=int(self.hydrostatic()),
+                                              incremental=incremental)]
+        if self.neumann_walls() and not incremental:
+            gx, gy, gz = self.gravity
+            eqs.append(WallNeumannPressureGradient(dest=f, sources=self.walls, gx=gx, gy=gy,
+                                                   gz=gz))
+        return eqs
 
     def shift_equations(self):
         """The shift (fluid and wall sources) and the Taylor correction (fluid)."""

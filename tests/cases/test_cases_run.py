@@ -40,7 +40,8 @@ VARIANTS = [('static_drop', ['--density', 'mass']), ('heated_cavity', ['--ga', '
             ('sessile_drop', ['--wall-color-model', 'extension']),
             ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000'])]
 # PySPH's mirror domain manager; ISPH's periodic ghosts
-CPU_ONLY = [('cavity', ['--walls', 'ghost']), ('hydrostatic_tank', ['--scheme', 'isph'])]
+CPU_ONLY = [('cavity', ['--walls', 'ghost']), ('hydrostatic_tank', ['--scheme', 'isph']),
+            ('static_drop', ['--scheme', 'isph'])]
 OPENMP_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS + CPU_ONLY
 OPENCL_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS
 

@@ -323,23 +323,26 @@ def test_the_volume_form_holds_a_layered_hydrostatic_field():
     assert np.abs(pa.av[:n][inner[:n]] - 1.0).max() > 100.0
 
 
-def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01):
+def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01, jitter=0.0, **kw):
     """The tank's channel: two layers (ρ 1 below y = 1/2, 1/ratio above) between dummy
-    walls at y = 0 and 1, periodic in x, gravity −g ŷ, viscosities μ and μ/100; the
-    scheme and a function that
-    runs the predictor's equations and the projection on u* = u + δt a* (the
-    integrator's stage 0, the domain update and stage 1, positions fixed)."""
+    walls at y = 0 and 1, periodic in x, gravity −g ŷ, viscosities μ and μ/100, the
+    fluid particles displaced by a uniform random ±jitter·Δx; ``kw`` to the scheme.
+    The scheme and a function that runs the predictor's equations and the projection
+    on u* = u + δt a* (the integrator's stage 0, the domain update and stage 1,
+    positions fixed)."""
     from pysph.tools.sph_evaluator import SPHEvaluator
     from mpsph.schemes.phase import Phase
     from tests.helpers import add_used_props
     dx, width = 1.0 / n, 12.0 / n
     s = ISPHProjectionScheme(fluid='fluid', walls=['wall'], dim=2)
     s.configure(dx=dx, gravity=(0, -g, 0), periodic=True, phases=[
-        Phase('heavy', 1.0, mu, 1.0), Phase('light', 1.0 / ratio, mu / 100, 1.0)])
+        Phase('heavy', 1.0, mu, 1.0), Phase('light', 1.0 / ratio, mu / 100, 1.0)], **kw)
     x, y = np.mgrid[dx / 2:width:dx, dx / 2 - 4 * dx:1 + 4 * dx:dx]
     x, y = x.ravel(), y.ravel()
     inside = (y > 0) & (y < 1)
-    pa = s.make_fluid_array(x=x[inside], y=y[inside], phase=np.where(y[inside] < 0.5, 0, 1))
+    rng = np.random.default_rng(1)
+    xf, yf = (c[inside] + jitter * dx * rng.uniform(-1, 1, inside.sum()) for c in (x, y))
+    pa = s.make_fluid_array(x=xf, y=yf, phase=np.where(y[inside] < 0.5, 0, 1))
     wall = s.make_wall_array('wall', x=x[~inside], y=y[~inside])
     predictor, projection = [name_groups(list(g), 'walled')
                              for g in s.get_equations().groups[:2]]
@@ -352,15 +355,17 @@ def walled_channel(ratio, n=20, dt=0.0125, g=1.0, mu=0.01):
     def real(name):
         return pa.get_carray(name).get_npy_array()[pa.get_carray('tag').get_npy_array() == 0]
 
-    def step(field):
-        """One step from the velocity field(x, y) -> (u, v): y, v* and (uⁿ⁺¹, vⁿ⁺¹) of
+    def step(field, pressure=None):
+        """One step from the velocity field(x, y) -> (u, v) and the pressure
+        pressure(y) (default 0; 'keep': the last step's): y, v* and (uⁿ⁺¹, vⁿ⁺¹) of
         the real particles."""
         evs[0].update()
         xa, ya = (pa.get_carray(k).get_npy_array() for k in ('x', 'y'))
         ua, va = field(xa % width, ya)
         pa.get_carray('u').get_npy_array()[:] = ua
         pa.get_carray('v').get_npy_array()[:] = va
-        pa.get_carray('p').get_npy_array()[:] = 0.0
+        if pressure != 'keep':
+            pa.get_carray('p').get_npy_array()[:] = 0.0 if pressure is None else pressure(ya)
         evs[0].evaluate(t=0.0, dt=dt)
         tag = pa.get_carray('tag').get_npy_array() == 0
         ustar, vstar = real('u') + dt * real('au'), real('v') + dt * real('av')
@@ -419,6 +424,25 @@ def test_the_neumann_walls_hold_the_layers_and_stop_a_flow_into_them():
         norms.append(np.sqrt(np.mean(u * u + v * v)))
         field = step.on_lattice(u, v)
     assert norms[-1] < 0.85 * norms[0] and norms[-1] <= norms[99], norms[::20]
+
+
+def test_the_incremental_step_holds_a_hydrostatic_field_off_the_lattice():
+    """One fluid (the layers' viscosities μ and μ/100, equal densities) jittered by
+    ±0.1Δx between the Neumann walls, at rest at the exact hydrostatic pressure: the
+    incremental projection keeps it at rest to round-off at fixed positions (the
+    corrected gradient with the pairs' own volumes is exact for the linear field and
+    ρ^r its density); the projection that rebuilds p each step leaves rest (its
+    Laplacian is not the divergence of its gradient off the lattice). Measured over
+    60 steps: 2.5e-16 and 5.4e-3 √(gH)."""
+    speeds = {}
+    for inc in (True, False):
+        s, step = walled_channel(1.0, jitter=0.1, incremental=inc)
+        field, pressure = (lambda x, y: (0.0 * y, 0.0 * y)), (lambda y: 1.0 - y)
+        for _ in range(60):
+            y, vstar, (u, v) = step(field, pressure)
+            field, pressure = step.on_lattice(u, v), 'keep'
+        speeds[inc] = np.hypot(u, v).max()
+    assert speeds[True] < 1e-13 and speeds[False] > 1e-4, speeds
 
 
 @pytest.mark.parametrize('dim', [2, 3])

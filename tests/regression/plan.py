@@ -21,8 +21,9 @@ BACKENDS = {'openmp': ['--openmp'], 'opencl': ['--opencl', '--use-double']}
 SMALL_NX = {'static_drop': 6, 'squircle': 8, 'layered_poiseuille': 8, 'hydrostatic_tank': 8,
             'cavity': 10, 'heated_cavity': 10, 'rising_bubble': 10, 'rayleigh_taylor': 8,
             'coalescing_bubbles': 10, 'sessile_drop': 8, 'droplet_in_airflow': 6}
-# CPU only: the ghost walls (PySPH's mirror domain manager), ISPH's periodic ghosts
-CPU_ONLY = re.compile(r'ghost walls|ISPH, periodic')
+# CPU only: the ghost walls (PySPH's mirror domain manager), ISPH's periodic ghosts (the
+# tank's periodic ISPH rows, the static drop's ISPH)
+CPU_ONLY = re.compile(r'ghost walls|ISPH, periodic|^scheme isph$')
 
 
 def slug(case, label):
@@ -36,7 +37,7 @@ OPTIONS = {
     'static_drop': [['--density', 'continuity', '--delta', '0.1'], ['--density', 'mass'],
                     ['--curvature-smoothing', '--normal-smoothing'], ['--shift', '2'],
                     ['--pressure-form', 'density_weighted'], ['--walls'], ['--dim', '3'],
-                    ['--kernel', 'QuinticSpline', '--hdx', '1.0']],
+                    ['--kernel', 'QuinticSpline', '--hdx', '1.0'], ['--scheme', 'isph']],
     'squircle': [['--walls']],
     'hydrostatic_tank': [['--closed'], ['--density', 'continuity', '--delta', '0.1'],
                          ['--scheme', 'isph', '--closed', '--density-ratio', '1000']],

@@ -7,6 +7,8 @@ from mpsph.schemes import SCHEMES, ISPHProjectionScheme, Phase, ThetaWCSPHScheme
 from mpsph.checks import ParameterError
 from tests.helpers import run_cli
 
+TWO_PHASES = [Phase('a', 1.0, 0.1, 1.0), Phase('b', 0.001, 0.001, 1.0)]
+
 
 def names(groups):
     return {g.name: sorted({type(e).__name__ for e in g.equations}) for g in groups}
@@ -118,10 +120,34 @@ def test_isph_assembles_only_what_the_scene_needs():
     (dict(correction='triple'), 'correction'), (dict(wall_model='mirror'), 'wall_model'),
     (dict(tolerance=0.0), 'tolerance'), (dict(tolerance=0.5), 'tolerance'),
     (dict(max_iterations=0), 'max_iterations'), (dict(cfl=1.5), 'cfl'),
-    (dict(u_ref=0.0), 'u_ref'), (dict(wall_model='ghost', walls=['w']), 'ghost')])
+    (dict(u_ref=0.0), 'u_ref'), (dict(wall_model='ghost', walls=['w']), 'ghost'),
+    (dict(exact_projection=True), 'exact_projection takes several phases'),
+    (dict(exact_projection=True, walls=['w'], phases=TWO_PHASES), 'no walls'),
+    (dict(sigma=1.0), 'surface tension'), (dict(sigma=-1.0), 'sigma'),
+    (dict(phases=TWO_PHASES, sigma=1.0, csf='other'), 'csf'),
+    (dict(phases=TWO_PHASES, sigma=1.0, normal_epsilon=1.0), 'normal_epsilon')])
 def test_isph_rejects_bad_parameters(kw, name):
     with pytest.raises(ParameterError, match=name):
         ISPHProjectionScheme(dx=0.01, **kw)
+
+
+def test_two_phase_isph_with_surface_tension_assembles_the_balanced_force():
+    """The exact projection and surface tension: the colour, normals and curvature in
+    the predictor with the force in the gradient's form (Brackbill's on request), the
+    exact operator's halves in the projection, ghosts copying what the predictor reads."""
+    s = ISPHProjectionScheme(dx=0.01, phases=TWO_PHASES, sigma=1.0, exact_projection=True,
+                             periodic=True)
+    names = isph_names(s.get_equations())
+    assert {'ColorGradientNumberDensity', 'UnitNormalThreshold', 'CurvatureRenormalized',
+            'SurfaceForceProjectionForm', 'PredictorPressureSolution',
+            'MirrorGhostNormalCopy', 'MirrorGhostInterfaceDistance'} <= names[0]
+    assert {'ExactProjectionVelocity', 'ExactPPEStart', 'ExactGradientProduct',
+            'ExactDivergenceProduct', 'MirrorGhostVectorCopy'} <= names[1]
+    assert not {'PPEStart', 'VelocityDivergenceRHS', 'SurfaceForceCSF'} & (names[0] | names[1])
+    s.configure(csf='brackbill', curvature_smoothing=True)
+    names = isph_names(s.get_equations())
+    assert {'SurfaceForceCSF', 'CurvatureSmoothing'} <= names[0]
+    assert 'capillary' in s.dt_limits()
 
 
 def test_only_an_arrays_first_contact_angle_resets_its_blend():
