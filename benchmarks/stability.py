@@ -228,20 +228,22 @@ def isph_drop_table(rows):
     """The page's table of ``isph_drop.json``."""
     import doc_tables
     out = []
-    for r in sorted(rows, key=lambda r: (r['density_ratio'], r['nx'], r['order'])):
+    for r in sorted(rows, key=lambda r: (r['density_ratio'], r['nx'], r['t_end'],
+                                         r['order'])):
         head = [str(r['density_ratio']), r['variant'], str(r['nx']), f"{r['t_end']:g}"]
         if r['state'] != 'ran':
-            out.append(head + [r['state'], '', '', '', '', ''])
+            out.append(head + [r['state'], '', '', '', '', '', ''])
             continue
         iters = r.get('ppe_iterations_mean')
         out.append(head + [f"{100 * r['laplace_error']:.2f} %", f"{r['ca_late']:.2g}",
                            f"{r['ca_max']:.2g}", str(r['steps']),
                            '' if iters is None else f"{iters:.0f}",
-                           f"{1e3 * r['wall_time_s'] / r['steps']:.0f} ms"])
+                           f"{1e3 * r['wall_time_s'] / r['steps']:.0f} ms",
+                           f"{r['wall_time_s']:.0f} s"])
     return doc_tables.markdown(
         ['density ratio', 'scheme', 'R/Δx', 't_end', 'Laplace Δp error',
          'spurious Ca (2nd half)', 'Ca max', 'steps', 'PCG iterations / step',
-         'wall time / step'], out)
+         'wall time / step', 'to t_end'], out)
 
 
 TABLES = {'tank_noise': noise_table, 'isph_tank': isph_tank_table,
@@ -351,10 +353,13 @@ ISPH_DROP_VARIANTS = [
     ('ISPH exact, balanced CSF, raw κ', ['--scheme', 'isph']),
     ('ISPH exact, balanced CSF, smoothed κ', ['--scheme', 'isph', '--curvature-smoothing']),
     ('ISPH exact, Brackbill CSF, raw κ', ['--scheme', 'isph', '--csf', 'brackbill'])]
-DROP_RATIOS = {1: ['--t-end', '0.5'],
-               1000: ['--t-end', '0.2', '--density-ratio', '1000', '--viscosity-ratio', '100']}
+# density ratio: (t_end, options)
+DROP_RATIOS = {1: (0.5, []),
+               1000: (0.2, ['--density-ratio', '1000', '--viscosity-ratio', '100'])}
 # the WCSPH light phase's equal stiffness (the validation plan's row)
 WCSPH_1000 = ['--c-ratio', '31.6228']
+# ISPH at 1000:1 also to t = 0.5 (affordable there: its second half is past the start-up)
+DROP_LONGER = [(1000, 2, 0.5), (1000, 3, 0.5)]
 
 
 def study_isph_drop(a):
@@ -364,31 +369,36 @@ def study_isph_drop(a):
     if os.path.exists(path):
         with open(path) as fh:
             rows = json.load(fh)
+    runs = [(ratio, order, t_end) for ratio, (t_end, _) in DROP_RATIOS.items()
+            for order in range(len(ISPH_DROP_VARIANTS))] + DROP_LONGER
+    if a.drop_longer_only:
+        runs = DROP_LONGER
     with tempfile.TemporaryDirectory() as tmp:
         for nx in a.drop_nx:
-            for ratio, base in DROP_RATIOS.items():
-                for order, (label, opts) in enumerate(ISPH_DROP_VARIANTS):
-                    args = ['--nx', str(nx)] + base + opts
-                    if ratio == 1000 and 'isph' not in opts:
-                        args += WCSPH_1000
-                    res, proc = run_in_subprocess('static_drop', args,
-                                                  os.path.join(tmp, str(len(rows))))
-                    row = {'density_ratio': ratio, 'variant': label, 'order': order,
-                           'nx': nx, 't_end': float(base[1]), 'args': args}
-                    if res is None:
-                        row['state'] = 'unstable'
-                    else:
-                        m = res['metrics']
-                        row.update(state='ran', steps=res['steps'],
-                                   laplace_error=res['errors']['laplace_dp'],
-                                   ca_late=m['capillary_number_late_max'],
-                                   ca_max=m['capillary_number_max'],
-                                   ppe_iterations_mean=m.get('ppe_iterations_mean'),
-                                   wall_time_s=res['wall_time_s'])
-                    rows = [r for r in rows if (r['density_ratio'], r['variant'], r['nx'])
-                            != (ratio, label, nx)] + [row]
-                    print(row, flush=True)
-                    save_rows(a.out, 'isph_drop', rows)
+            for ratio, order, t_end in runs:
+                label, opts = ISPH_DROP_VARIANTS[order]
+                args = ['--nx', str(nx), '--t-end', str(t_end)] + DROP_RATIOS[ratio][1] + opts
+                if ratio == 1000 and 'isph' not in opts:
+                    args += WCSPH_1000
+                res, proc = run_in_subprocess('static_drop', args,
+                                              os.path.join(tmp, str(len(rows))))
+                row = {'density_ratio': ratio, 'variant': label, 'order': order,
+                       'nx': nx, 't_end': t_end, 'args': args}
+                if res is None:
+                    row['state'] = 'unstable'
+                else:
+                    m = res['metrics']
+                    row.update(state='ran', steps=res['steps'],
+                               laplace_error=res['errors']['laplace_dp'],
+                               ca_late=m['capillary_number_late_max'],
+                               ca_max=m['capillary_number_max'],
+                               ppe_iterations_mean=m.get('ppe_iterations_mean'),
+                               wall_time_s=res['wall_time_s'])
+                rows = [r for r in rows if (r['density_ratio'], r['variant'], r['nx'],
+                                            r['t_end']) != (ratio, label, nx, t_end)]
+                rows.append(row)
+                print(row, flush=True)
+                save_rows(a.out, 'isph_drop', rows)
     return rows
 
 
@@ -450,6 +460,8 @@ def main(argv=None):
     ap.add_argument('--nx', type=int, default=20, help='noise, clustering: resolution.')
     ap.add_argument('--drop-nx', type=int, nargs='*', default=[10], dest='drop_nx',
                     help='isph_drop: resolutions R/Δx.')
+    ap.add_argument('--drop-longer-only', action='store_true', dest='drop_longer_only',
+                    help='isph_drop: only the 1000:1 ISPH runs to t = 0.5.')
     ap.add_argument('--t-scale', type=float, default=1.0, help='Multiply every t_end.')
     ap.add_argument('--out', default='docs/benchmarks/stability')
     a = ap.parse_args(argv)

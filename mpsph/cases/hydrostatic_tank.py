@@ -16,10 +16,12 @@ A stability test: whether the layers stay at rest depends on the pressure term a
 background pressure (measured: ``docs/benchmarks/stability.md``, "The tank at rest").
 
 Schemes (``--scheme``): ``wcsph`` (default: the Θ scheme, one array per layer) and
-``isph`` (the projection with both layers in one array). ISPH starts at the exact
-hydrostatic pressure (its warm start; the incremental projection's pⁿ); it has no
-equation of state, no sound speed and no background pressure, and its pressure is
-defined up to a constant (the noise is measured after removing the mean offset).
+``isph`` (the projection with both layers in one array). ISPH starts at p = 0 and
+takes its pressure from the first projection (measured: a start at the exact
+hydrostatic pressure, the warm start of that solve, leaves the OpenCL and OpenMP fields
+2.7e-8 apart after 20 steps at 1000:1, against 5e-12 from p = 0); it has no equation of
+state, no sound speed and no background pressure, and its pressure is defined up to a
+constant (the noise is measured after removing the mean offset).
 
 Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
 c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.
@@ -129,13 +131,10 @@ class HydrostaticTank(PeriodicChannelCase):
             x = x + self.jitter * self.dx * rng.uniform(-1, 1, x.size)
             y = y + self.jitter * self.dx * rng.uniform(-1, 1, y.size)
         wall = self.scheme.make_wall_array('wall', x=xw, y=yw)
-        p_b = 0.0 if self.method == 'isph' else self.scheme.p_b
-        p = p_b + hydrostatic_pressure(y, self.H, self.a, self.rho1,
-                                                   self.rho1 / self.ratio, self.g)
         if self.method == 'isph':
-            fluid = self.scheme.make_fluid_array(x=x, y=y, phase=np.where(low, 0, 1))
-            fluid.p[:] = p
-            return [fluid, wall]
+            return [self.scheme.make_fluid_array(x=x, y=y, phase=np.where(low, 0, 1)), wall]
+        p = self.scheme.p_b + hydrostatic_pressure(y, self.H, self.a, self.rho1,
+                                                   self.rho1 / self.ratio, self.g)
         arrays = []
         for name, sel in (('heavy', low), ('light', ~low)):
             rho = self.scheme.density_for_pressure(name, p[sel])

@@ -32,7 +32,8 @@ class VelocityDivergenceRHS(Equation):
 
         b_a = -\frac{1}{\delta t}\sum_b \frac{m_b}{\rho_b}
         (\mathbf{u}^*_b - \mathbf{u}^*_a)\cdot\nabla_a W_{ab},
-        \qquad \rho^p_a = \rho_a .
+        \qquad \rho^p_a = \rho_a
+        \quad (\text{with } ``volume\_form``: \rho^p_a = \rho^r_a) .
 
     Sources: the fluid (with its mirror ghosts) and dummy walls, whose
     velocity is the prescribed wall velocity.
@@ -43,9 +44,11 @@ class VelocityDivergenceRHS(Equation):
         1: the unknown is the pressure increment φ = pⁿ⁺¹ − pⁿ of the incremental
         projection (u* then carries −∇pⁿ/ρ; :class:`PredictorPressureSolution`),
         started from 0; 0: the pressure itself, warm-started from pⁿ.
+    volume_form : int
+        1 (several phases): ρ^p = ρ^r, the phase's reference density.
 
     Properties: ``d_rhs``,
-    ``d_rhop``, ``d_rho``, ``d_ps``, ``d_p``, ``d_u, d_v, d_w``, ``s_u, s_v, s_w``, ``s_m``,
+    ``d_rhop``, ``d_rho``, ``d_rhor``, ``d_ps``, ``d_p``, ``d_u, d_v, d_w``, ``s_u, s_v, s_w``, ``s_m``,
     ``s_rho``.
     """
 
@@ -499,7 +502,9 @@ class ProjectionPressureAcceleration(Equation):
         2\bar\rho_{ab}}\nabla_a W_{ab},
 
     with the operator's pair density ρ̄_ab (:func:`mpsph.equations.pcg.
-    interface_pair_density`): the same as above for one density; across an
+    interface_pair_density`) of the phases' reference densities ρ^r (the summation
+    density varies on a disordered arrangement, and a hydrostatic field is then no
+    equilibrium: ∇×(ρg) ≠ 0): the same as above for one density; across an
     interface the density along the pair's segment, so that a light particle is
     not driven by the heavy side's pressure gradient over its own density (1000 g
     at 1000:1 with the mass form).

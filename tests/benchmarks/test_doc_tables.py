@@ -18,6 +18,8 @@ TABLES = [('stability', 'tank_noise', 'stability/tank_noise.json', 'noise_table'
            'stability.md'),
           ('stability', 'clustering', 'stability/clustering.json', 'clustering_table',
            'stability.md'),
+          ('stability', 'isph_drop', 'stability/isph_drop.json', 'isph_drop_table',
+           'stability.md'),
           ('scaling', 'scaling', 'scaling/scaling.json', 'scaling_table', 'scaling.md'),
           ('mpi_scaling', 'mpi', 'mpi/mpi_scaling.json', 'mpi_table', 'scaling.md')]
 
