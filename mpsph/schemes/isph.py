@@ -40,8 +40,8 @@ from mpsph.equations.heat import (ThermalDilatationRHS, ThermalReferenceDensity,
 from mpsph.equations.isph import (
     DensityCorrectionDisplacement, DensityDeficitRHS, GradientCorrectionMatrix,
     MirrorGhostDensity, MirrorGhostInterfaceDistance, MirrorGhostNormalCopy,
-    PhaseInterfaceDistance, PhaseInterfaceNormal,
-    PredictorAccelerationReset, PredictorPressureSolution, ProjectionPressureAcceleration, VelocityDivergenceRHS,
+    PhaseInterfaceDistance, PhaseInterfaceNormal, PredictorAccelerationReset,
+    PredictorPressureSolution, ProjectionPressureAcceleration, VelocityDivergenceRHS,
     WallNeumannDivergenceRHS, WallNeumannPressureGradient)
 from mpsph.equations.pcg import (CG_SIZE, ExactDivergenceProduct, ExactGradientProduct,
                                  ExactPPEStart, ExactProjectionVelocity, MirrorGhostCopy,
@@ -132,8 +132,9 @@ class ISPHProjectionScheme(MpsphScheme):
     incremental : bool or None
         The incremental projection (u* carries −∇pⁿ/ρ, the PPE solves for the
         increment: :class:`mpsph.equations.isph.PredictorPressureSolution`); None
-        (default): on with several phases, off otherwise (the single-phase cases'
-        recorded form).
+        (default): on with the exact projection (whose velocity it leaves as it is:
+        only the solve starts from the increment), off otherwise (measured: moving
+        tanks from a jittered start blew up with it at 10:1).
     exact_projection : bool
         The PPE K = A*A of the projection's own gradient A and its adjoint
         (:class:`mpsph.equations.pcg.ExactPPEStart`): uⁿ⁺¹ is the kinetic-energy
