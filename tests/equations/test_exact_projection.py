@@ -165,33 +165,35 @@ for _ in range(2):
         pa.u[:] += dt * pa.au
         pa.v[:] += dt * pa.av
     out.append(kinetic_energy(pa, n))
-print('KE', ' '.join(repr(e) for e in out))
 from tests.equations.test_exact_projection import balanced_residual
-print('BALANCE', balanced_residual(backend))
+import json
+with open(sys.argv[2], 'w') as fh:
+    json.dump({'KE': out, 'BALANCE': balanced_residual(backend)}, fh)
 '''
 
 
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(),
                     reason='no OpenCL platform (install pocl-binary-distribution)')
-def test_the_exact_projection_on_opencl_matches_openmp():
+def test_the_exact_projection_on_opencl_matches_openmp(tmp_path):
     """The exact operator's equations on OpenCL (double precision, the drop set without
     periodicity): the kinetic energy after one and two projections agrees with the
     serial Cython values to 1e-8 and the second projection changes nothing (1e-9); the
     balanced CSF force cancels −∇p/ρ of the Laplace pressure to round-off."""
+    import json
     import os
     import subprocess
     import sys
     energies = []
     for backend in ('cython', 'opencl'):
-        proc = subprocess.run([sys.executable, '-c', OPENCL_SCRIPT, backend],
+        path = tmp_path / f'{backend}.json'
+        proc = subprocess.run([sys.executable, '-c', OPENCL_SCRIPT, backend, str(path)],
                               capture_output=True, text=True, cwd=ROOT,
                               env=dict(os.environ, PYTHONPATH=ROOT))
-        assert proc.returncode == 0, proc.stderr[-2000:]
-        out = {ln.split()[0]: ln.split()[1:] for ln in proc.stdout.splitlines()
-               if ln.startswith(('KE ', 'BALANCE '))}
-        energies.append(np.array([float(v) for v in out['KE']]))
-        assert float(out['BALANCE'][0]) < 1e-12, out
+        assert proc.returncode == 0 and path.exists(), proc.stderr[-2000:]
+        out = json.loads(path.read_text())
+        energies.append(np.array(out['KE']))
+        assert out['BALANCE'] < 1e-12, out
     cy, cl = energies
     assert np.abs(cl / cy - 1).max() < 1e-8, (cy, cl)
     assert abs(cl[2] / cl[1] - 1) < 1e-9 and cl[1] < 0.7 * cl[0], cl
