@@ -308,10 +308,10 @@ class ISPHProjectionScheme(MpsphScheme):
                                 '(Lind et al. 2012: 2), 0 (off) .. 10.')
 
     def core_option_names(self):
-        # --dt-factor: the common option (defined by the WCSPH scheme where a case
-        # offers both)
+        # --dt-factor, --hdx, --curvature-smoothing: the common options (defined by the
+        # WCSPH scheme where a case offers both)
         return ('correction', 'tolerance', 'max_iterations', 'cfl', 'shift', 'dt_factor',
-                'csf', 'curvature_smoothing')
+                'hdx', 'csf', 'curvature_smoothing')
 
     # -- particles -------------------------------------------------------
     def make_fluid_array(self, phase=None, **coords):

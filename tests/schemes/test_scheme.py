@@ -234,3 +234,14 @@ def test_the_order_of_the_phases_does_not_change_the_physics(pressure):
     for name in ('heavy', 'light'):
         scale = np.max(np.abs(acc[0][name])) + 1.0
         assert np.max(np.abs(acc[0][name] - acc[1][name])) < 1e-9 * scale
+
+
+def test_isph_takes_the_common_kernel_options(tmp_path):
+    """--hdx (defined by the WCSPH scheme where a case offers both) reaches ISPH too:
+    measured, the ISPH static drop with --kernel WendlandQuintic --hdx 1.5 ran at
+    h = Δx while it was ignored (a 2Δx support; the Laplace jump 93 % off)."""
+    from tests.cases.test_cases_run import configured_case
+    app = configured_case('static_drop', ['--scheme', 'isph', '--kernel', 'WendlandQuintic',
+                                          '--hdx', '1.5', '--curvature-smoothing'], tmp_path)
+    s = app.scheme.scheme
+    assert s.name == 'isph' and s.hdx == 1.5 and s.curvature_smoothing
