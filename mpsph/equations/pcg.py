@@ -89,6 +89,15 @@ def cg_start_reduce(dst, stride, bnorm_floor):
         dst.gpu.push('cg')
 
 
+def cg_step_length(dst):
+    """The CG step length α = r·z / d·q into ``cg[1]`` (0 where d·q is not positive)."""
+    from mpsph.equations.reduction import real_sum
+    dq = real_sum(dst, 'dq')
+    dst.cg[1] = dst.cg[0] / dq if dq > 0.0 else 0.0
+    if dst.gpu is not None:
+        dst.gpu.push('cg')
+
+
 # length of the 'cg' constant of the fluid array: r·z, α, β (or the mean of b), ‖b‖,
 # residual, iterations, 2 spare
 CG_SIZE = 8
@@ -238,14 +247,8 @@ class PPEOperatorProduct(Equation):
         d_dq[d_idx] = da * q
 
     def reduce(self, dst, t, dt):
-        dq = declare('object')
-        from mpsph.equations.reduction import real_sum
-        dq = real_sum(dst, 'dq')
-        dst.cg[1] = 0.0
-        if dq > 0.0:
-            dst.cg[1] = dst.cg[0] / dq
-        if dst.gpu is not None:
-            dst.gpu.push('cg')
+        from mpsph.equations.pcg import cg_step_length
+        cg_step_length(dst)
 
 
 class PPEUpdateSolution(Equation):
@@ -593,11 +596,5 @@ class ExactDivergenceProduct(Equation):
         d_dq[d_idx] = d_pk[d_idx] * q
 
     def reduce(self, dst, t, dt):
-        dq = declare('object')
-        from mpsph.equations.reduction import real_sum
-        dq = real_sum(dst, 'dq')
-        dst.cg[1] = 0.0
-        if dq > 0.0:
-            dst.cg[1] = dst.cg[0] / dq
-        if dst.gpu is not None:
-            dst.gpu.push('cg')
+        from mpsph.equations.pcg import cg_step_length
+        cg_step_length(dst)
