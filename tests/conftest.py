@@ -1,3 +1,4 @@
+import functools
 import os
 
 import numpy as np
@@ -40,10 +41,26 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.unit)
 
 
+OPENCL_MISSING = ('no OpenCL device that builds a kernel here (pocl-binary-distribution; '
+                  'PoCL fails on a CPU its LLVM does not know)')
+
+
+@functools.lru_cache(maxsize=None)
 def opencl_available():
+    """Whether an OpenCL device here builds and runs a double-precision kernel (PoCL
+    lists its device on a CPU its LLVM does not know, an 'AMD EPYC' read as 'generic',
+    and then fails every build: "unknown target CPU 'generic'")."""
     try:
         import pyopencl as cl
-        return len(cl.get_platforms()) > 0
+        ctx = cl.Context(cl.get_platforms()[0].get_devices())
+        queue = cl.CommandQueue(ctx)
+        prog = cl.Program(ctx, "__kernel void twice(__global double *a)"
+                               "{ a[get_global_id(0)] *= 2.0; }").build()
+        a = np.ones(4)
+        buf = cl.Buffer(ctx, cl.mem_flags.READ_WRITE | cl.mem_flags.COPY_HOST_PTR, hostbuf=a)
+        prog.twice(queue, a.shape, None, buf)
+        cl.enqueue_copy(queue, a, buf)
+        return bool(np.all(a == 2.0))
     except Exception:
         return False
 

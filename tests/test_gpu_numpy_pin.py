@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from tests.conftest import opencl_available
+from tests.conftest import opencl_available, OPENCL_MISSING
 
 SCRIPT = r'''
 import warnings
@@ -33,7 +33,7 @@ def test_numpy_is_pinned_below_2_4():
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 def test_device_helper_path_that_numpy_2_4_breaks_works_under_the_pin():
     out = subprocess.run([sys.executable, '-c', SCRIPT], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]

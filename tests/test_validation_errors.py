@@ -120,6 +120,7 @@ def test_duplicate_names_and_no_phases():
     ('layered_poiseuille', ['--interface', '1.5'], "'interface'"),
     ('layered_poiseuille', ['--mu2', '-3'], "'mu2'"),
     ('hydrostatic_tank', ['--jitter', '0.5'], "'jitter' must satisfy 0.0 <= jitter <= 0.3"),
+    ('hydrostatic_tank', ['--projection', 'approximate'], '--projection approximate takes'),
     ('static_drop', ['--scheme', 'isph', '--walls'], r'periodic box on the CPU \(got --walls\)'),
     ('static_drop', ['--scheme', 'isph', '--opencl'], 'periodic box on the CPU'),
     ('cavity', ['--re', '0.5'], "'re'"),

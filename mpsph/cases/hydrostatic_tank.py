@@ -21,7 +21,11 @@ takes its pressure from the first projection (measured: a start at the exact
 hydrostatic pressure, the warm start of that solve, leaves the OpenCL and OpenMP fields
 2.7e-8 apart after 20 steps at 1000:1, against 5e-12 from p = 0); it has no equation of
 state, no sound speed and no background pressure, and its pressure is defined up to a
-constant (the noise is measured after removing the mean offset).
+constant (the noise is measured after removing the mean offset). ``--projection``:
+``exact`` (default; the PPE K = A*A of the projection's own gradient, walls outside its
+operator: an orthogonal projection, which keeps the jittered 1:1 layers at rest to 1e-8
+√(gH), where the Cummins–Rudman Laplacian of ``approximate`` leaves 1.7e-3 with equal
+viscosities and 0.26 with μ ratio 100; ``docs/benchmarks/stability.md``).
 
 Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
 c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.
@@ -71,6 +75,11 @@ class HydrostaticTank(PeriodicChannelCase):
         group.add_argument('--jitter', type=float, default=0.0,
                            help='Start off the lattice: each fluid particle displaced by a '
                                 'uniform random ±jitter·Δx in x and y (seeded), 0..0.3.')
+        group.add_argument('--projection', choices=('exact', 'approximate'),
+                           default='exact',
+                           help="ISPH: 'exact' (K = A*A of the projection's own gradient: "
+                                "an orthogonal projection, default) or 'approximate' (the "
+                                "Cummins-Rudman Laplacian).")
 
     def consume_case_options(self):
         o = self.options
@@ -89,6 +98,9 @@ class HydrostaticTank(PeriodicChannelCase):
         self.width = 12 * self.dx
         self.c0 = self.mach_factor * math.sqrt(self.g * self.H)
         self.method = o.scheme
+        self.projection = o.projection
+        if o.projection != 'exact' and self.method != 'isph':
+            raise ParameterError(f"mpsph: --projection {o.projection} takes --scheme isph")
         if self.method == 'isph':
             self.refuse_mpi_for_isph()
             if not self.closed and (o.with_opencl or o.with_cuda):
@@ -104,7 +116,8 @@ class HydrostaticTank(PeriodicChannelCase):
                  t_end=self.t_end, scheme=self.method, kernel=s.kernel, hdx=s.hdx,
                  closed=self.closed, jitter=self.jitter, dt=s.get_timestep())
         if self.method == 'isph':
-            p.update(correction=s.correction, tolerance=s.tolerance, p_b=0.0)
+            p.update(correction=s.correction, tolerance=s.tolerance, p_b=0.0,
+                     projection=self.projection)
         else:
             p.update(c0=self.c0, density=s.density, pressure=s.pressure, p_b=s.p_b)
         return p
@@ -120,7 +133,8 @@ class HydrostaticTank(PeriodicChannelCase):
                         self.c0 * math.sqrt(self.ratio))]
         kw = dict(phases=phases, dx=self.dx, gravity=(0, -self.g, 0), tf=self.t_end)
         if self.method == 'isph':
-            kw.update(u_ref=math.sqrt(self.g * self.H), periodic=not self.closed)
+            kw.update(u_ref=math.sqrt(self.g * self.H), periodic=not self.closed,
+                      exact_projection=self.projection == 'exact')
         self.scheme.configure(**kw)
 
     def create_particles(self):

@@ -139,7 +139,11 @@ class ISPHProjectionScheme(MpsphScheme):
         The PPE K = A*A of the projection's own gradient A and its adjoint
         (:class:`mpsph.equations.pcg.ExactPPEStart`): uⁿ⁺¹ is the kinetic-energy
         orthogonal projection of u*, at the cost of two sparse products per CG
-        iteration. Several phases, no walls (periodic boxes).
+        iteration. Several phases; dummy walls or none. Walls are not in A nor A*
+        (sums over the fluid alone): beside a wall the truncated kernel makes A*(u)
+        see the normal velocity (a wall at rest, free slip in the projection; the
+        viscous term keeps no slip), and under gravity the correction L_a of the
+        fluid's own neighbours keeps A exact for a linear pressure there.
     sigma : float
         Surface tension between the first two phases (>= 0; two phases): the colour
         gradient, unit normal and curvature of the WCSPH scheme
@@ -207,12 +211,10 @@ class ISPHProjectionScheme(MpsphScheme):
         self.curvature_smoothing = bool(self.curvature_smoothing)
         if self.sigma > 0 and (self.phases is None or len(self.phases) != 2):
             raise ParameterError("mpsph: ISPH surface tension (sigma > 0) takes two phases")
-        if self.exact_projection and (self.phases is None or self.walls
-                                      or self.wall_model == 'ghost'):
+        if self.exact_projection and (self.phases is None or self.wall_model == 'ghost'):
             raise ParameterError(
-                "mpsph: ISPH exact_projection takes several phases and no walls (a "
-                f"periodic box; got phases={self.phases is not None}, walls={self.walls}, "
-                f"wall_model={self.wall_model!r})")
+                "mpsph: ISPH exact_projection takes several phases and dummy walls or none "
+                f"(got phases={self.phases is not None}, wall_model={self.wall_model!r})")
         # resolved anew on every configure (a later hdx or dim changes the default)
         stride = self.default_ppe_stride() if self.ppe_stride is None else self.ppe_stride
         self.stride = int(check_range('ppe_stride', stride, lo=8, hi=2000))
@@ -470,8 +472,8 @@ class ISPHProjectionScheme(MpsphScheme):
         Elsewhere the walls' velocity is a source of the divergence alone (the
         cavities' recorded form; measured with the Neumann walls: the cavity at Re 100,
         nx 25, 0.52 % off Ghia's centre lines against 0.92 %, but the heated cavity's
-        Nu at nx 20 7.3 % against 2.7 %)."""
-        return bool(self.walls) and self.hydrostatic()
+        Nu at nx 20 7.3 % against 2.7 %). The exact projection has no wall terms."""
+        return bool(self.walls) and self.hydrostatic() and not self.exact_projection
 
     def predictor_equations(self):
         """Stage 0: density, wall velocity, viscous and body forces, heat conduction."""
@@ -483,8 +485,10 @@ class ISPHProjectionScheme(MpsphScheme):
         if self.phases is not None:
             eqs.append(PhaseInterfaceNormal(dest=f, sources=[f]))
         if self.hydrostatic():
-            eqs.append(GradientCorrectionMatrix(dest=f, sources=[f] + walls, dim=self.dim,
-                                                volume_form=self.volume_form))
+            # the exact projection's A sums over the fluid alone (its walls: below)
+            eqs.append(GradientCorrectionMatrix(
+                dest=f, sources=[f] if self.exact_projection else [f] + walls,
+                dim=self.dim, volume_form=self.volume_form))
         if eqs:
             groups.append(Group(equations=eqs))
         if self.phases is not None:

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from tests.conftest import ROOT, opencl_available
+from tests.conftest import ROOT, opencl_available, OPENCL_MISSING
 
 pytestmark = pytest.mark.slow
 
@@ -32,7 +32,7 @@ def test_rayleigh_taylor_against_pysph_to_t_1(tmp_path):
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 def test_gpu_backends_script_runs_and_agrees(tmp_path):
     script = os.path.join(ROOT, 'benchmarks', 'gpu_backends.py')
     out = tmp_path / 'gpu.json'

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from mpsph.cases import case_modules, load_case
-from tests.conftest import opencl_available
+from tests.conftest import opencl_available, OPENCL_MISSING
 from tests.helpers import on_openmp, run_cli
 
 pytestmark = pytest.mark.smoke
@@ -38,7 +38,8 @@ def run_small(name, tmp_path, extra=(), steps=5):
 VARIANTS = [('static_drop', ['--density', 'mass']), ('heated_cavity', ['--ga', '0.2']),
             ('sessile_drop', ['--no-gas']),
             ('sessile_drop', ['--wall-color-model', 'extension']),
-            ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000'])]
+            ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000',
+                                  '--projection', 'approximate'])]
 # PySPH's mirror domain manager; ISPH's periodic ghosts
 CPU_ONLY = [('cavity', ['--walls', 'ghost']), ('hydrostatic_tank', ['--scheme', 'isph']),
             ('static_drop', ['--scheme', 'isph'])]
@@ -68,7 +69,7 @@ def test_cavity_ghost_walls_refuse_gpu_and_wcsph(tmp_path):
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 @pytest.mark.parametrize('name, extra', OPENCL_RUNS)
 def test_case_runs_on_opencl(name, extra, tmp_path):
     res, out = run_small(name, tmp_path, ['--opencl', '--use-double'] + extra)
@@ -87,11 +88,12 @@ PARITY = [('static_drop', ['--nx', '6', '--max-steps', '50'], ('drop', 'matrix')
           ('rising_bubble', ['--nx', '10', '--max-steps', '50'], ('bubble', 'liquid')),
           ('sessile_drop', ['--nx', '8', '--max-steps', '50'], ('liquid', 'gas')),
           ('hydrostatic_tank', ['--nx', '8', '--max-steps', '20', '--scheme', 'isph',
-                                '--closed', '--density-ratio', '1000'], ('fluid',))]
+                                '--closed', '--density-ratio', '1000', '--projection',
+                                'approximate'], ('fluid',))]
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 @pytest.mark.parametrize('case, args, names', PARITY)
 def test_opencl_matches_openmp(case, args, names, tmp_path):
     """Same particles, double precision: fields agree after 50 steps (static drop, WCSPH;

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from tests.cases.test_cases_run import assert_backends_agree, run_small
-from tests.conftest import opencl_available
+from tests.conftest import opencl_available, OPENCL_MISSING
 
 pytestmark = pytest.mark.slow
 
@@ -17,7 +17,7 @@ def test_cavity_ghost_walls_with_the_single_correction_run(tmp_path):
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform (install pocl-binary-distribution)')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 @pytest.mark.parametrize('case, args, names', [
     ('static_drop', ['--nx', '6', '--max-steps', '50', '--curvature-smoothing'],
      ('drop', 'matrix')),

@@ -12,7 +12,7 @@ from mpsph.equations.surface_tension import SurfaceForceProjectionForm
 from mpsph.schemes.groups import name_groups
 from mpsph.schemes.isph import ISPHProjectionScheme
 from mpsph.schemes.phase import Phase
-from tests.conftest import ROOT, opencl_available
+from tests.conftest import ROOT, opencl_available, OPENCL_MISSING
 from tests.helpers import add_used_props
 
 N, RATIO = 20, 1000.0
@@ -174,7 +174,7 @@ with open(sys.argv[2], 'w') as fh:
 
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(),
-                    reason='no OpenCL platform (install pocl-binary-distribution)')
+                    reason=OPENCL_MISSING)
 def test_the_exact_projection_on_opencl_matches_openmp(tmp_path):
     """The exact operator's equations on OpenCL (double precision, the drop set without
     periodicity): the kinetic energy after one and two projections agrees with the
@@ -197,3 +197,33 @@ def test_the_exact_projection_on_opencl_matches_openmp(tmp_path):
     cy, cl = energies
     assert np.abs(cl / cy - 1).max() < 1e-8, (cy, cl)
     assert abs(cl[2] / cl[1] - 1) < 1e-9 and cl[1] < 0.7 * cl[0], cl
+
+
+def test_the_exact_projection_with_walls_outside_its_operator():
+    """Dummy walls in neither A nor A* (the tank's channel, jittered ±0.1Δx,
+    inviscid): under gravity one step from rest leaves the 1:1 layers at rest to
+    1e-8 g δt, wall rows included (the fluid's own L_a keeps A exact for the
+    hydrostatic field; measured 4.6e-10), and the 1000:1 layers within 0.05 g δt
+    (measured 0.017, on the interface rows: the pairs' interface placed from the
+    jittered particles); repeated projections of a random field change nothing after
+    the first (a projection, walls and all: 497.6 → 259.5, then equal to 1e-15);
+    a uniform flow into the walls is stopped (its mean to 1e-13 measured)."""
+    from tests.equations.test_isph import walled_channel
+    dt = 0.0125
+    kw = dict(exact_projection=True, tolerance=1e-10, jitter=0.1, mu=0.0, dt=dt)
+    s, step = walled_channel(1000.0, **kw)
+    y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 0.0 * y))
+    assert np.hypot(u, v).max() < 0.05 * dt, np.hypot(u, v).max() / dt
+    s, step = walled_channel(1.0, **kw)
+    y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 0.0 * y))
+    assert np.hypot(u, v).max() < 1e-8 * dt, np.hypot(u, v).max() / dt
+    y, vstar, (u, v) = step(lambda x, y: (0.0 * y, 1.0 + 0.0 * y))
+    assert abs(v.mean()) < 1e-8, v.mean()
+    rng = np.random.default_rng(0)
+    u, v = rng.normal(size=y.size), rng.normal(size=y.size)
+    energy = [float(np.sum(u ** 2 + v ** 2))]
+    for _ in range(4):
+        y, vstar, (u, v) = step(step.on_lattice(u, v))
+        energy.append(float(np.sum(u ** 2 + v ** 2)))
+    assert energy[1] < 0.7 * energy[0], energy
+    assert np.abs(np.array(energy[2:]) / energy[1] - 1).max() < 1e-9, energy

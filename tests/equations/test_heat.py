@@ -7,7 +7,7 @@ from pysph.base.utils import get_particle_array
 from pysph.sph.equation import Group
 
 from mpsph.equations.heat import HeatConductionHarmonicMean
-from tests.conftest import ROOT, opencl_available
+from tests.conftest import ROOT, opencl_available, OPENCL_MISSING
 from tests.helpers import evaluate, lattice, periodic
 
 KERNEL = WendlandQuintic(dim=2)
@@ -106,7 +106,7 @@ print(np.abs(pa.aT[real] - want).max() / np.abs(want).max())
 
 @pytest.mark.opencl
 @pytest.mark.skipif(not opencl_available(),
-                    reason='no OpenCL platform (install pocl-binary-distribution)')
+                    reason=OPENCL_MISSING)
 def test_heat_conduction_on_opencl_matches_the_lattice_symbol():
     import os
     import subprocess

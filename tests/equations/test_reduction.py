@@ -4,7 +4,7 @@ import pytest
 from pysph.base.utils import get_particle_array
 
 from mpsph.equations.reduction import real_count, real_max, real_sum
-from tests.conftest import opencl_available
+from tests.conftest import opencl_available, OPENCL_MISSING
 
 N_REAL, N_GHOST = 1000, 37
 
@@ -38,7 +38,7 @@ def test_host_reductions_count_the_real_particles_only(rng):
 
 
 @pytest.mark.opencl
-@pytest.mark.skipif(not opencl_available(), reason='no OpenCL platform')
+@pytest.mark.skipif(not opencl_available(), reason=OPENCL_MISSING)
 def test_device_reductions_match_the_host(rng):
     """On OpenCL (PoCL, double) the same particle set: the ghosts' 1e6 and 999 would
     show at once in a sum or maximum over the whole device array."""

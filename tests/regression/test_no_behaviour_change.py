@@ -18,7 +18,7 @@ import os
 import numpy as np
 import pytest
 
-from tests.conftest import opencl_available
+from tests.conftest import opencl_available, OPENCL_MISSING
 from tests.regression.plan import (BACKENDS, FIELDS, MANIFEST, SMALL_NX, STEPS, fields,
                                    runs, worst_difference)
 from tests.regression.record import run
@@ -41,7 +41,7 @@ def params():
                 marks.append(pytest.mark.slow)
             if backend == 'opencl':
                 marks += [pytest.mark.opencl, pytest.mark.skipif(
-                    not opencl_available(), reason='no OpenCL platform')]
+                    not opencl_available(), reason=OPENCL_MISSING)]
             out.append(pytest.param(m, backend, marks=marks or [pytest.mark.smoke],
                                     id=f"{m['id']}.{backend}"))
     return out

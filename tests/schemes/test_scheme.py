@@ -122,7 +122,7 @@ def test_isph_assembles_only_what_the_scene_needs():
     (dict(max_iterations=0), 'max_iterations'), (dict(cfl=1.5), 'cfl'),
     (dict(u_ref=0.0), 'u_ref'), (dict(wall_model='ghost', walls=['w']), 'ghost'),
     (dict(exact_projection=True), 'exact_projection takes several phases'),
-    (dict(exact_projection=True, walls=['w'], phases=TWO_PHASES), 'no walls'),
+    (dict(exact_projection=True, wall_model='ghost', phases=TWO_PHASES), 'dummy walls'),
     (dict(sigma=1.0), 'surface tension'), (dict(sigma=-1.0), 'sigma'),
     (dict(phases=TWO_PHASES, sigma=1.0, csf='other'), 'csf'),
     (dict(phases=TWO_PHASES, sigma=1.0, normal_epsilon=1.0), 'normal_epsilon')])
