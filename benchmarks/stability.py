@@ -23,8 +23,9 @@ max|u|/√(gH), continuity with δ = 0.1 against δ = 0, summation for reference
 
 ``isph_tank``: the two-layer ISPH tank at rest (``--scheme isph``) over density ratio ×
 H/Δx × t_end, μ ratio 100 (and 1 at ratio 1), and air over water in a 1 cm tank,
-from the lattice and from a start jittered by ±0.1Δx (times in √(H/g)): max|u|/√(gH) over the run, from t = 2 on and at its end, pressure
-noise, mixing, cost.
+from the lattice and from a start jittered by ±0.1Δx (times in √(H/g)), with the exact
+and/or the approximate projection (``--tank-projection``; rows merged into the JSON):
+max|u|/√(gH) over the run, from t = 2 on and at its end, pressure noise, mixing, cost.
 
 ``isph_drop``: the static drop (Laplace jump, spurious Ca in the second half of the run)
 side by side: WCSPH (the Θ scheme, raw and smoothed κ) against two-phase ISPH (the exact
@@ -208,7 +209,7 @@ def isph_tank_table(rows):
     out = []
     for r in rows:
         head = [str(r['density_ratio']), str(r['viscosity_ratio']), str(r['nx']),
-                f"{r['jitter']:g}", f"{r['t_end']:g}"]
+                f"{r['jitter']:g}", f"{r['t_end']:g}", r.get('projection', 'approximate')]
         if r['state'] != 'ran':
             out.append(head + [r['state'], '', '', '', '', '', ''])
             continue
@@ -219,7 +220,7 @@ def isph_tank_table(rows):
                            f"{100 * r['pressure_noise']:.2g} %", f"{100 * r['mixing']:.1f} %",
                            f"{r['wall_time_s']:.0f} s"])
     return doc_tables.markdown(
-        ['density ratio', 'μ ratio', 'H/Δx', 'start jitter / Δx', 't_end', 'δt',
+        ['density ratio', 'μ ratio', 'H/Δx', 'start jitter / Δx', 't_end', 'projection', 'δt',
          'max\\|u\\|/√(gH)', 'from t = 2', 'at t_end', 'pressure noise', 'mixing',
          'wall time'], out)
 
@@ -307,7 +308,8 @@ ISPH_TANK_RUNS = [(1000, 100, 20, 20.0, 0.0), (1000, 100, 40, 20.0, 0.0),
                   (10, 100, 20, 20.0, 0.0), (10, 100, 40, 20.0, 0.0),
                   (1, 1, 20, 20.0, 0.0), (1, 100, 20, 20.0, 0.0),
                   (1000, 100, 20, 20.0, 0.1), (100, 100, 20, 20.0, 0.1),
-                  (10, 100, 20, 20.0, 0.1), (1, 1, 20, 20.0, 0.1), (1, 100, 20, 20.0, 0.1),
+                  (10, 100, 20, 20.0, 0.1), (10, 100, 40, 20.0, 0.1),
+                  (1, 1, 20, 20.0, 0.1), (1, 100, 20, 20.0, 0.1),
                   ('air/water', 'air/water', 20, 20.0, 0.0),
                   ('air/water', 'air/water', 20, 20.0, 0.1)]
 # air over water in a 1 cm tank: ρ 1000 / 1.2, μ 1e-3 / 1.8e-5, g 9.81 (t_end in √(H/g))
@@ -316,50 +318,73 @@ AIR_WATER = ['--rho1', '1000', '--density-ratio', str(1000 / 1.2), '--mu1', '1e-
 
 
 def study_isph_tank(a):
+    """The runs of ``ISPH_TANK_RUNS`` with each projection of ``--tank-projection``,
+    merged into ``isph_tank.json`` (a row replaces the one of the same run)."""
     from mpsph.cli import run_in_subprocess
+    path = os.path.join(a.out, 'isph_tank.json')
     rows = []
+    if os.path.exists(path):
+        with open(path) as fh:
+            rows = json.load(fh)
+
+    def key(r):
+        return (r['density_ratio'], r['viscosity_ratio'], r['nx'], r['t_end'], r['jitter'],
+                r.get('projection', 'approximate'))
     with tempfile.TemporaryDirectory() as tmp:
-        for ratio, mu_ratio, nx, t_end, jitter in ISPH_TANK_RUNS:
-            out = os.path.join(tmp, str(len(rows)))
-            scale = 1.0
-            fluids = ['--density-ratio', str(ratio), '--viscosity-ratio', str(mu_ratio)]
-            if ratio == 'air/water':
-                scale, fluids = math.sqrt(0.01 / 9.81), AIR_WATER
-            res, proc = run_in_subprocess('hydrostatic_tank', [
-                '--scheme', 'isph', '--nx', str(nx), '--t-end', str(t_end * a.t_scale * scale),
-                '--jitter', str(jitter)] + fluids, out)
-            row = {'density_ratio': ratio, 'viscosity_ratio': mu_ratio, 'nx': nx,
-                   't_end': t_end * a.t_scale, 'jitter': jitter}
-            if res is None:
-                row['state'] = 'unstable'
-            else:
-                m = res['metrics']
-                row.update(state='ran', dt=res['parameters']['dt'] / scale, steps=res['steps'],
-                           velocity_max=m['velocity_max'],
-                           velocity_after_t2=m['velocity_after_t2'],
-                           velocity_final=m['velocity_final'],
-                           pressure_noise=m['pressure_noise'], mixing=m['mixing_max'],
-                           wall_time_s=res['wall_time_s'])
-            rows.append(row)
-            print(row, flush=True)
-    save_rows(a.out, 'isph_tank', rows)
+        for projection in a.tank_projection:
+            for ratio, mu_ratio, nx, t_end, jitter in ISPH_TANK_RUNS:
+                out = os.path.join(tmp, str(len(rows)))
+                scale = 1.0
+                fluids = ['--density-ratio', str(ratio), '--viscosity-ratio', str(mu_ratio)]
+                if ratio == 'air/water':
+                    scale, fluids = math.sqrt(0.01 / 9.81), AIR_WATER
+                res, proc = run_in_subprocess('hydrostatic_tank', [
+                    '--scheme', 'isph', '--projection', projection, '--nx', str(nx),
+                    '--t-end', str(t_end * a.t_scale * scale), '--jitter', str(jitter)]
+                    + fluids, out)
+                row = {'density_ratio': ratio, 'viscosity_ratio': mu_ratio, 'nx': nx,
+                       't_end': t_end * a.t_scale, 'jitter': jitter, 'projection': projection}
+                if res is None:
+                    row['state'] = 'unstable'
+                else:
+                    m = res['metrics']
+                    row.update(state='ran', dt=res['parameters']['dt'] / scale,
+                               steps=res['steps'], velocity_max=m['velocity_max'],
+                               velocity_after_t2=m['velocity_after_t2'],
+                               velocity_final=m['velocity_final'],
+                               pressure_noise=m['pressure_noise'], mixing=m['mixing_max'],
+                               wall_time_s=res['wall_time_s'])
+                rows = [r for r in rows if key(r) != key(row)] + [row]
+                print(row, flush=True)
+                save_rows(a.out, 'isph_tank', sorted(rows, key=lambda r: (
+                    str(r['density_ratio']), r['jitter'], r['nx'],
+                    r.get('projection', 'approximate'))))
     return rows
 
 
 # (label, options) of the static-drop study, in the table's order
+QUINTIC = ['--kernel', 'QuinticSpline', '--hdx', '1.0']
+WENDLAND = ['--kernel', 'WendlandQuintic', '--hdx', '1.5']
 ISPH_DROP_VARIANTS = [
     ('WCSPH (Θ), raw κ', []),
     ('WCSPH (Θ), smoothed κ', ['--curvature-smoothing']),
-    ('ISPH exact, balanced CSF, raw κ', ['--scheme', 'isph']),
-    ('ISPH exact, balanced CSF, smoothed κ', ['--scheme', 'isph', '--curvature-smoothing']),
-    ('ISPH exact, Brackbill CSF, raw κ', ['--scheme', 'isph', '--csf', 'brackbill'])]
+    ('ISPH exact, balanced CSF, raw κ, quintic h = Δx', ['--scheme', 'isph'] + QUINTIC),
+    ('ISPH exact, balanced CSF, smoothed κ, quintic h = Δx',
+     ['--scheme', 'isph', '--curvature-smoothing'] + QUINTIC),
+    ('ISPH exact, Brackbill CSF, raw κ, quintic h = Δx',
+     ['--scheme', 'isph', '--csf', 'brackbill'] + QUINTIC),
+    ('ISPH exact, balanced CSF, raw κ, Wendland C2 h = 1.5Δx', ['--scheme', 'isph'] + WENDLAND),
+    ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx',
+     ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND),
+    ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx, PCG tolerance 1e-2',
+     ['--scheme', 'isph', '--curvature-smoothing', '--ppe-tolerance', '1e-2'] + WENDLAND)]
 # density ratio: (t_end, options)
 DROP_RATIOS = {1: (0.5, []),
                1000: (0.2, ['--density-ratio', '1000', '--viscosity-ratio', '100'])}
 # the WCSPH light phase's equal stiffness (the validation plan's row)
 WCSPH_1000 = ['--c-ratio', '31.6228']
 # ISPH at 1000:1 also to t = 0.5 (affordable there: its second half is past the start-up)
-DROP_LONGER = [(1000, 2, 0.5), (1000, 3, 0.5)]
+DROP_LONGER = [(1000, 2, 0.5), (1000, 3, 0.5), (1000, 5, 0.5), (1000, 6, 0.5), (1000, 7, 0.5)]
 
 
 def study_isph_drop(a):
@@ -373,6 +398,10 @@ def study_isph_drop(a):
             for order in range(len(ISPH_DROP_VARIANTS))] + DROP_LONGER
     if a.drop_longer_only:
         runs = DROP_LONGER
+    if a.drop_variants is not None:
+        runs = [r for r in runs if r[1] in a.drop_variants]
+    if a.drop_ratios is not None:
+        runs = [r for r in runs if r[0] in a.drop_ratios]
     with tempfile.TemporaryDirectory() as tmp:
         for nx in a.drop_nx:
             for ratio, order, t_end in runs:
@@ -458,6 +487,14 @@ def main(argv=None):
     ap.add_argument('--scenes', nargs='*', default=list(SCENES), choices=list(SCENES))
     ap.add_argument('--ratios', type=int, nargs='*', default=[1, 10], help='noise: ratios.')
     ap.add_argument('--nx', type=int, default=20, help='noise, clustering: resolution.')
+    ap.add_argument('--tank-projection', nargs='*', default=['exact'],
+                    choices=['exact', 'approximate'], dest='tank_projection',
+                    help='isph_tank: the projections to run.')
+    ap.add_argument('--drop-variants', type=int, nargs='*', default=None,
+                    dest='drop_variants',
+                    help='isph_drop: the variants to run (indices of ISPH_DROP_VARIANTS).')
+    ap.add_argument('--drop-ratios', type=int, nargs='*', default=None, dest='drop_ratios',
+                    help='isph_drop: the density ratios to run (1, 1000).')
     ap.add_argument('--drop-nx', type=int, nargs='*', default=[10], dest='drop_nx',
                     help='isph_drop: resolutions R/Δx.')
     ap.add_argument('--drop-longer-only', action='store_true', dest='drop_longer_only',
