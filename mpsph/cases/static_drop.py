@@ -10,10 +10,15 @@ Default parameters (Adami, Hu & Adams 2010 use the same box and σ): R = 0.25,
 σ = 1, ρ_drop = 1, μ_drop = 0.05 (Oh = μ/√(ρσR) = 0.1), c0 = 10 √(σ/(ρ R)).
 ``--density-ratio`` ρ_drop/ρ_matrix (default 1, also 1000) and
 ``--viscosity-ratio`` μ_drop/μ_matrix (default 1). ``--nx`` is R/Δx.
+``--translate U``: both phases start with the uniform velocity U x̂ (periodic box), a
+Galilean-invariance test (the translating drop of Popinet 2009, J. Comput. Phys.
+228:5838): the exact state is the static one carried at U, and the metrics are taken in
+the drop's frame (Ca from max|u − U x̂|, the jump about the moving centre).
 
 Schemes (``--scheme``): ``wcsph`` (default: the Θ scheme, one array per phase) and
 ``isph`` (the two-phase projection, both phases in one array, the exact projection and
-the CSF force in the projection gradient's form: a balanced force; periodic box, CPU).
+the CSF force in the projection gradient's form: a balanced force; periodic box, CPU;
+PCG tolerance 1e-2 unless ``--ppe-tolerance`` says otherwise).
 ISPH has no sound speed: ``--mach-factor`` and ``--c-ratio`` do not apply.
 """
 import types
@@ -23,7 +28,7 @@ import numpy as np
 from mpsph.case import subplots
 from mpsph.scenes import PeriodicDropCase
 from mpsph.reference import laplace_pressure_jump
-from mpsph.checks import ParameterError, check_positive
+from mpsph.checks import ParameterError, check_positive, check_range
 from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_scheme
 
 
@@ -44,7 +49,7 @@ class StaticDrop(PeriodicDropCase):
         self.dx = self.R / self.nx
 
     def geometry_parameters(self):
-        return {'radius': self.R}
+        return {'radius': self.R, 'translate': self.translate}
 
     def centre(self):
         return (self.L / 2,) * 2 + ((self.L / 2,) if self.dim == 3 else (0.0,))
@@ -58,7 +63,20 @@ class StaticDrop(PeriodicDropCase):
 
     def consume_case_options(self):
         super().consume_case_options()
+        self.translate = check_range('translate', self.options.translate, lo=0.0, hi=100.0)
+        if self.translate and self.walls:
+            raise ParameterError("mpsph: static_drop --translate takes the periodic box "
+                                 "(got --walls)")
         self.method = self.options.scheme
+        if self.translate and self.method == 'isph':
+            # measured at R/Δx 10, U = 1: WCSPH carries the drop with the Laplace jump
+            # and Ca of the drop at rest to four digits; ISPH (exact projection) loses
+            # the translation (momentum 1 → 0.37 in 9 steps, 5e-4 by t = 0.5, with or
+            # without increments; at σ = 1e-3 the run blows up in step 3)
+            raise ParameterError("mpsph: static_drop --translate takes --scheme wcsph "
+                                 "(measured: the exact projection does not carry a "
+                                 "uniform flow, the drop's momentum falls from 1 to 5e-4 "
+                                 "by t = 0.5)")
         if self.method == 'isph':
             self.refuse_mpi_for_isph()
             o = self.options
@@ -74,23 +92,38 @@ class StaticDrop(PeriodicDropCase):
         phases = [Phase('drop', self.rho, self.mu, 1.0),
                   Phase('matrix', self.rho / self.ratio, self.mu / self.mu_ratio, 1.0)]
         u_cap = (self.sigma / (self.rho * self.R_ref)) ** 0.5
+        kw = {}
+        if self.options.tolerance is None:
+            # measured: 1e-2 and 1e-4 give the same Laplace jump and Ca to three digits
+            # (1:1 and 1000:1, R/Δx 10 and 20) in half the wall time
+            kw['tolerance'] = 1e-2
         self.scheme.configure(phases=phases, dx=self.dx, dim=self.dim, sigma=self.sigma,
                               periodic=True, exact_projection=True, u_ref=u_cap,
-                              tf=self.t_end)
+                              tf=self.t_end, **kw)
 
     def create_particles(self):
         if self.method != 'isph':
-            return super().create_particles()
-        xyz, mask, box = self.drop_lattice()
-        fluid = self.scheme.make_fluid_array(phase=np.where(mask[box], 0, 1),
-                                             **{k: v[box] for k, v in xyz.items()})
-        if self.options.preset_laplace:
-            fluid.p[:] = np.where(mask[box], laplace_pressure_jump(self.sigma, self.R,
-                                                                   self.dim), 0.0)
-        return [fluid]
+            arrays = super().create_particles()
+        else:
+            xyz, mask, box = self.drop_lattice()
+            fluid = self.scheme.make_fluid_array(phase=np.where(mask[box], 0, 1),
+                                                 **{k: v[box] for k, v in xyz.items()})
+            if self.options.preset_laplace:
+                fluid.p[:] = np.where(mask[box], laplace_pressure_jump(self.sigma, self.R,
+                                                                       self.dim), 0.0)
+            arrays = [fluid]
+        for pa in arrays:
+            if pa.name in self.scheme.fluids:
+                pa.u[:] = self.translate
+        return arrays
+
+
 
     def add_case_options(self, group):
         super().add_case_options(group)
+        group.add_argument('--translate', type=float, default=0.0,
+                           help='Uniform start velocity U in x (periodic box), 0..100: '
+                                'the metrics in the drop\'s frame.')
         group.add_argument('--preset-laplace', action='store_true', dest='preset_laplace',
                            default=False,
                            help='Start the drop at the Laplace pressure σ/R (through its '
@@ -111,10 +144,19 @@ class StaticDrop(PeriodicDropCase):
         for pa in arrays:
             if pa.gpu is not None:
                 pa.gpu.pull('x', 'y', 'z', 'p', 'tag')
-        d, m = drop_and_matrix({pa.name: pa for pa in arrays})
+        # PySPH calls post_step before it advances solver.t: the positions are at t + δt
+        d, m = in_drop_frame(drop_and_matrix({pa.name: pa for pa in arrays}),
+                             self.translate * (solver.t + solver.dt), self.L)
         c = self.centre()
         rec = {'laplace_dp': laplace_jump_from_particles(d, m, c, self.R, self.global_sum),
                'mixing': mixing_fraction(d, m, c, self.R, self.global_sum)}
+        if self.translate:
+            rel = 0.0
+            for pa in arrays:
+                real = pa.tag == 0
+                rel = max(rel, float(np.sqrt((pa.u[real] - self.translate) ** 2
+                                             + pa.v[real] ** 2 + pa.w[real] ** 2).max()))
+            rec['umax_relative'] = self.global_max(rel)
         if self.method == 'isph':
             rec['ppe_iterations'] = float(arrays[0].ppe[0])
         return rec
@@ -125,14 +167,15 @@ class StaticDrop(PeriodicDropCase):
         R, sigma, mu = p['radius'], p['sigma'], p['mu']
         dim = p.get('dim', 2)
         c = (2 * R, 2 * R, 2 * R if dim == 3 else 0.0)
-        d, m = drop_and_matrix(last['arrays'])
+        d, m = in_drop_frame(drop_and_matrix(last['arrays']),
+                             p.get('translate', 0.0) * last['solver_data']['t'], 4 * R)
         # Time average over the second half of the run: the WCSPH start excites a
         # weakly damped acoustic breathing mode that a single snapshot would alias.
         t_end = hist[-1]['t']
         dps = [rec['laplace_dp'] for rec in hist if rec['t'] >= 0.5 * t_end]
         dp = float(np.mean(dps))
         dp_exact = laplace_pressure_jump(sigma, R, dim)
-        ca = [rec['umax'] * mu / sigma for rec in hist]
+        ca = [rec.get('umax_relative', rec['umax']) * mu / sigma for rec in hist]
         metrics = {'laplace_dp': dp, 'laplace_dp_std': float(np.std(dps)),
                    'mixing_max': max(rec['mixing'] for rec in hist),
                    'capillary_number_max': max(ca),
@@ -180,6 +223,18 @@ def drop_and_matrix(arrays):
     return [types.SimpleNamespace(name=name, **{a: np.asarray(getattr(pa, a))[k == i]
                                                 for a in ('x', 'y', 'z', 'p', 'tag', 'h')})
             for i, name in enumerate(('drop', 'matrix'))]
+
+
+def in_drop_frame(phases, shift, L):
+    """The phases' particles (``x, y, z, p, tag, h``) with x in the frame of a drop
+    carried ``shift`` along x̂, wrapped into the periodic box [0, L) (its centre stays
+    where it started)."""
+    if not shift:
+        return phases
+    return [types.SimpleNamespace(name=pa.name, x=np.mod(np.asarray(pa.x) - shift, L),
+                                  **{a: np.asarray(getattr(pa, a))
+                                     for a in ('y', 'z', 'p', 'tag', 'h')})
+            for pa in phases]
 
 
 def distance(x, y, z, centre):

@@ -174,6 +174,23 @@ def test_static_drop_preset_laplace_starts_at_the_jump(tmp_path):
     assert abs(dp / 4.0 - 1.0) < 0.02, dp
 
 
+def test_static_drop_carried_at_a_uniform_velocity_is_the_drop_at_rest(tmp_path):
+    """Galilean invariance of the WCSPH scheme in the periodic box: carried at U = 1
+    (half the capillary velocity), the drop keeps the Laplace jump and, in its own
+    frame, the spurious velocity of the drop at rest (measured at R/Δx 10 to t = 0.5:
+    0.2950 % and Ca 6.455e-3 both ways; here R/Δx 6, 100 steps: equal to 4e-14)."""
+    import json
+    hist = {}
+    for U in ('0', '1'):
+        run_cli('static_drop', ['--nx', '6', '--max-steps', '100', '--translate', U],
+                tmp_path / U)
+        with open(tmp_path / U / 'history.json') as fh:
+            hist[U] = json.load(fh)['history']
+    rest, moving = hist['0'][-1], hist['1'][-1]
+    assert abs(moving['laplace_dp'] / rest['laplace_dp'] - 1) < 1e-9
+    assert abs(moving['umax_relative'] / rest['umax'] - 1) < 1e-9
+
+
 def configured_case(case, args, tmp_path):
     """The case's Application at R0/Δx = 10 with its options consumed and its scheme
     configured: no particles, no code generation."""

@@ -18,14 +18,14 @@ from tests.helpers import add_used_props
 N, RATIO = 20, 1000.0
 
 
-def drop_set(exact, periodic=True, jitter=0.1, seed=1):
-    """A drop of radius 1/4 (ρ 1) in a unit box of ρ 1/1000, R/Δx = 5, the particles
+def drop_set(exact, periodic=True, jitter=0.1, seed=1, ratio=RATIO):
+    """A drop of radius 1/4 (ρ 1) in a unit box of ρ 1/ratio, R/Δx = 5, the particles
     jittered by ±jitter·Δx, inviscid: the scheme, the array and the groups of the
     predictor and of the projection."""
     dx = 1.0 / N
     s = ISPHProjectionScheme(fluid='fluid', dim=2)
     s.configure(dx=dx, periodic=periodic, exact_projection=exact, tolerance=1e-10,
-                phases=[Phase('drop', 1.0, 0.0, 1.0), Phase('matrix', 1.0 / RATIO, 0.0, 1.0)])
+                phases=[Phase('drop', 1.0, 0.0, 1.0), Phase('matrix', 1.0 / ratio, 0.0, 1.0)])
     x, y = (c.ravel() for c in np.mgrid[dx / 2:1:dx, dx / 2:1:dx])
     drop = (x - 0.5) ** 2 + (y - 0.5) ** 2 < 0.25 ** 2
     rng = np.random.default_rng(seed)
@@ -38,10 +38,11 @@ def drop_set(exact, periodic=True, jitter=0.1, seed=1):
     return s, pa, groups
 
 
-def periodic_drop(exact):
-    """:func:`drop_set` in a periodic box: the scheme, the array, the real count and a
-    function that runs one step (predictor and projection, positions fixed)."""
-    s, pa, groups = drop_set(exact)
+def periodic_drop(exact, **kw):
+    """:func:`drop_set` (``kw``) in a periodic box: the scheme, the array, the real
+    count and a function that runs one step (predictor and projection, positions
+    fixed)."""
+    s, pa, groups = drop_set(exact, **kw)
     n = pa.get_number_of_particles()
     domain = DomainManager(xmin=0, xmax=1, ymin=0, ymax=1, periodic_in_x=True,
                            periodic_in_y=True)
@@ -88,6 +89,25 @@ def test_the_exact_projection_is_an_orthogonal_projection_at_1000_to_1():
     assert np.abs(e[2:] / e[1] - 1.0).max() < 1e-9, e[1:6]
     a = energies[False]
     assert a[-1] > 1.05 * a[1:].min(), a[::10]
+
+
+def test_the_exact_projection_is_not_galilean_invariant_off_a_uniform_lattice():
+    """A limit of the exact projection, measured: its divergence A* (the adjoint of the
+    difference-form gradient in the kinetic-energy product) is a sum form, −Σ_b
+    e_ab·(U_b + U_a), which a uniform velocity makes zero only where Σ_b e_ab (m_a + m_b)
+    vanishes: on a uniform lattice of equal masses. One projection of u = (1, 1/2)
+    keeps it there to round-off, but moves it by O(1) across the 1000:1 interface on
+    the lattice (max |Δu| 1.18, measured) and on the 1:1 set jittered by ±0.1Δx (0.99):
+    a translating interface or disordered flow is not carried as it is."""
+    change = {}
+    for ratio, jitter in ((1.0, 0.0), (RATIO, 0.0), (1.0, 0.1)):
+        s, pa, n, step = periodic_drop(True, ratio=ratio, jitter=jitter)
+        pa.u[:] = 1.0
+        pa.v[:] = 0.5
+        step()
+        change[ratio, jitter] = float(np.hypot(pa.u[:n] - 1.0, pa.v[:n] - 0.5).max())
+    assert change[1.0, 0.0] < 1e-9, change
+    assert change[RATIO, 0.0] > 0.5 and change[1.0, 0.1] > 0.3, change
 
 
 def balanced_residual(backend='cython'):
