@@ -363,21 +363,24 @@ def study_isph_tank(a):
 
 
 # (label, options) of the static-drop study, in the table's order
-QUINTIC = ['--kernel', 'QuinticSpline', '--hdx', '1.0']
-WENDLAND = ['--kernel', 'WendlandQuintic', '--hdx', '1.5']
+# the ISPH rows at PCG tolerance 1e-4 unless their label says otherwise
+QUINTIC = ['--kernel', 'QuinticSpline', '--hdx', '1.0', '--ppe-tolerance', '1e-4']
+WENDLAND = ['--kernel', 'WendlandQuintic', '--hdx', '1.5', '--ppe-tolerance', '1e-4']
+# the drop's ISPH smooths κ by default
+ISPH_RAW = ['--scheme', 'isph', '--no-curvature-smoothing']
 ISPH_DROP_VARIANTS = [
     ('WCSPH (Θ), raw κ', []),
     ('WCSPH (Θ), smoothed κ', ['--curvature-smoothing']),
-    ('ISPH exact, balanced CSF, raw κ, quintic h = Δx', ['--scheme', 'isph'] + QUINTIC),
+    ('ISPH exact, balanced CSF, raw κ, quintic h = Δx', ISPH_RAW + QUINTIC),
     ('ISPH exact, balanced CSF, smoothed κ, quintic h = Δx',
      ['--scheme', 'isph', '--curvature-smoothing'] + QUINTIC),
     ('ISPH exact, Brackbill CSF, raw κ, quintic h = Δx',
-     ['--scheme', 'isph', '--csf', 'brackbill'] + QUINTIC),
-    ('ISPH exact, balanced CSF, raw κ, Wendland C2 h = 1.5Δx', ['--scheme', 'isph'] + WENDLAND),
+     ISPH_RAW + ['--csf', 'brackbill'] + QUINTIC),
+    ('ISPH exact, balanced CSF, raw κ, Wendland C2 h = 1.5Δx', ISPH_RAW + WENDLAND),
     ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx',
      ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND),
     ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx, PCG tolerance 1e-2',
-     ['--scheme', 'isph', '--curvature-smoothing', '--ppe-tolerance', '1e-2'] + WENDLAND)]
+     ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND[:4] + ['--ppe-tolerance', '1e-2'])]
 # density ratio: (t_end, options)
 DROP_RATIOS = {1: (0.5, []),
                1000: (0.2, ['--density-ratio', '1000', '--viscosity-ratio', '100'])}

@@ -18,7 +18,8 @@ the drop's frame (Ca from max|u − U x̂|, the jump about the moving centre).
 Schemes (``--scheme``): ``wcsph`` (default: the Θ scheme, one array per phase) and
 ``isph`` (the two-phase projection, both phases in one array, the exact projection and
 the CSF force in the projection gradient's form: a balanced force; periodic box, CPU;
-PCG tolerance 1e-2 unless ``--ppe-tolerance`` says otherwise).
+by default Wendland C2 at h = 1.5Δx, the smoothed curvature and PCG tolerance 1e-2, the
+form that measured best: ``case_scheme_defaults``).
 ISPH has no sound speed: ``--mach-factor`` and ``--c-ratio`` do not apply.
 """
 import types
@@ -51,6 +52,15 @@ class StaticDrop(PeriodicDropCase):
     def geometry_parameters(self):
         return {'radius': self.R, 'translate': self.translate}
 
+    def case_parameters(self):
+        p = super().case_parameters()
+        s = self.scheme.scheme
+        p['scheme'] = self.method
+        if self.method == 'isph':
+            p.update(tolerance=s.tolerance, curvature_smoothing=s.curvature_smoothing,
+                     csf=s.csf)
+        return p
+
     def centre(self):
         return (self.L / 2,) * 2 + ((self.L / 2,) if self.dim == 3 else (0.0,))
 
@@ -60,6 +70,17 @@ class StaticDrop(PeriodicDropCase):
     def create_scheme(self):
         return choose_scheme('wcsph', wcsph=ThetaWCSPHScheme(dim=2),
                              isph=ISPHProjectionScheme(fluid='fluid', dim=2))
+
+    def case_scheme_defaults(self):
+        """ISPH: the form that measured best at R/Δx 20 (docs/benchmarks/stability.md, the
+        static drop with the exact projection): Wendland C2 at h = 1.5Δx, smoothed κ
+        (1:1 0.53 %, Ca 6.9e-4; 1000:1 1.33 %, Ca 4.3e-4), PCG tolerance 1e-2 (the same
+        jump and Ca as 1e-4 to three digits in 1/2–1/3 of the time)."""
+        out = super().case_scheme_defaults()
+        if self.options.scheme == 'isph':
+            out.update(kernel='WendlandQuintic', hdx=1.5, curvature_smoothing=True,
+                       tolerance=1e-2)
+        return out
 
     def consume_case_options(self):
         super().consume_case_options()
@@ -92,14 +113,9 @@ class StaticDrop(PeriodicDropCase):
         phases = [Phase('drop', self.rho, self.mu, 1.0),
                   Phase('matrix', self.rho / self.ratio, self.mu / self.mu_ratio, 1.0)]
         u_cap = (self.sigma / (self.rho * self.R_ref)) ** 0.5
-        kw = {}
-        if self.options.tolerance is None:
-            # measured: 1e-2 and 1e-4 give the same Laplace jump and Ca to three digits
-            # (1:1 and 1000:1, R/Δx 10 and 20) in half the wall time
-            kw['tolerance'] = 1e-2
         self.scheme.configure(phases=phases, dx=self.dx, dim=self.dim, sigma=self.sigma,
                               periodic=True, exact_projection=True, u_ref=u_cap,
-                              tf=self.t_end, **kw)
+                              tf=self.t_end)
 
     def create_particles(self):
         if self.method != 'isph':
