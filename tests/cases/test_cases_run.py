@@ -38,6 +38,7 @@ def run_small(name, tmp_path, extra=(), steps=5):
 VARIANTS = [('static_drop', ['--density', 'mass']), ('heated_cavity', ['--ga', '0.2']),
             ('sessile_drop', ['--no-gas']),
             ('sessile_drop', ['--wall-color-model', 'extension']),
+            ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000']),
             ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000',
                                   '--projection', 'approximate'])]
 # PySPH's mirror domain manager; ISPH's periodic ghosts

@@ -2,7 +2,11 @@
 recorded fields (``fields/*.npz``, written by ``python -m tests.regression.record``) to
 ``TOLERANCE`` of each field's largest value, on the backend it was recorded on.
 
-OpenMP on one thread is deterministic: a rerun gives the same fields bit for bit. On
+OpenMP on one thread is deterministic: a rerun on one machine gives the same fields bit
+for bit. Across machines of the CI kind the CPU may differ (and with it numpy's
+SIMD-dispatched arithmetic in the set-up): measured, the 10:1 WCSPH tank's defaults
+differ by 1.3e-12 of ``light/u`` after 20 steps, at the recorded commit too; hence
+``TOLERANCE``, which is far below any change of a formulation. On
 OpenCL the order of the particles within a cell is not: PySPH's Z-order GPU neighbour
 search counts them with ``atomic_inc`` (``pysph/base/z_order_gpu_nnps_kernels.py``,
 ``count_cells``), so the neighbour sums may add up in another order from run to run.
@@ -23,7 +27,7 @@ from tests.regression.plan import (BACKENDS, FIELDS, MANIFEST, SMALL_NX, STEPS, 
                                    runs, worst_difference)
 from tests.regression.record import run
 
-TOLERANCE = 1e-12
+TOLERANCE = 1e-10
 OPENCL_TOLERANCE = 1e-10
 
 
