@@ -364,8 +364,10 @@ def study_isph_tank(a):
 
 # (label, options) of the static-drop study, in the table's order
 # the ISPH rows at PCG tolerance 1e-4 unless their label says otherwise
-QUINTIC = ['--kernel', 'QuinticSpline', '--hdx', '1.0', '--ppe-tolerance', '1e-4']
-WENDLAND = ['--kernel', 'WendlandQuintic', '--hdx', '1.5', '--ppe-tolerance', '1e-4']
+TOL_4 = ['--ppe-tolerance', '1e-4']
+QUINTIC = ['--kernel', 'QuinticSpline', '--hdx', '1.0'] + TOL_4
+WENDLAND_KERNEL = ['--kernel', 'WendlandQuintic', '--hdx', '1.5']
+WENDLAND = WENDLAND_KERNEL + TOL_4
 # the drop's ISPH smooths κ by default
 ISPH_RAW = ['--scheme', 'isph', '--no-curvature-smoothing']
 ISPH_DROP_VARIANTS = [
@@ -380,7 +382,8 @@ ISPH_DROP_VARIANTS = [
     ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx',
      ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND),
     ('ISPH exact, balanced CSF, smoothed κ, Wendland C2 h = 1.5Δx, PCG tolerance 1e-2',
-     ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND[:4] + ['--ppe-tolerance', '1e-2'])]
+     ['--scheme', 'isph', '--curvature-smoothing'] + WENDLAND_KERNEL
+     + ['--ppe-tolerance', '1e-2'])]
 # density ratio: (t_end, options)
 DROP_RATIOS = {1: (0.5, []),
                1000: (0.2, ['--density-ratio', '1000', '--viscosity-ratio', '100'])}
