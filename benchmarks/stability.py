@@ -64,9 +64,16 @@ DT_FACTORS = [0.5, 1.0, 1.5]
 SCENES = {
     # case, fixed options, t_end
     'static_drop': ('static_drop', ['--nx', '6'], 0.05),
-    'tank': ('hydrostatic_tank', ['--nx', '10'], 0.5),
+    'tank': ('hydrostatic_tank', ['--nx', '10', '--scheme', 'wcsph'], 0.5),
 }
 MIXING_LIMIT = 0.01
+
+
+def run_outside_measured_range(case, args, out):
+    """``mpsph run`` in a fresh process with ``--outside-measured-range``: these studies
+    measure the forms where they fail, which the cases refuse otherwise."""
+    from mpsph.cli import run_in_subprocess
+    return run_in_subprocess(case, list(args) + ['--outside-measured-range'], out)
 
 
 def scene_options(scene, ratio, mach, dt_factor):
@@ -101,7 +108,6 @@ def classify(res, proc):
 
 
 def study_map(a):
-    from mpsph.cli import run_in_subprocess
     ratios, machs, dts = (RATIOS, MACH, DT_FACTORS) if not a.quick else ([1, 1000], [10], [1.0])
     os.makedirs(a.out, exist_ok=True)
     path = os.path.join(a.out, 'stability_map.json')
@@ -129,7 +135,7 @@ def study_map(a):
                     '--t-end', str(t_end * a.t_scale)]
                 out = os.path.join(tmp, f'{scene}_{method}_{r}_{mach}_{f}')
                 t0 = time.perf_counter()
-                res, proc = run_in_subprocess(case, opts, out)
+                res, proc = run_outside_measured_range(case, opts, out)
                 state, d = classify(res, proc)
                 rows.append(dict(scene=scene, method=method, density_ratio=r, mach=mach,
                                  dt_factor=f, state=state,
@@ -276,7 +282,6 @@ def study_tables(a):
 
 
 def study_noise(a):
-    from mpsph.cli import run_in_subprocess
     variants = {'continuity, δ = 0.1': ['--density', 'continuity', '--delta', '0.1'],
                 'continuity, δ = 0': ['--density', 'continuity', '--delta', '0'],
                 'Θ summation': ['--density', 'summation']}
@@ -285,8 +290,8 @@ def study_noise(a):
         for ratio in a.ratios:
             for name, opts in variants.items():
                 out = os.path.join(tmp, f'{ratio}_{len(rows)}')
-                res, proc = run_in_subprocess('hydrostatic_tank', [
-                    '--nx', str(a.nx), '--density-ratio', str(ratio),
+                res, proc = run_outside_measured_range('hydrostatic_tank', [
+                    '--nx', str(a.nx), '--scheme', 'wcsph', '--density-ratio', str(ratio),
                     '--viscosity-ratio', str(min(ratio, 100)),
                     '--t-end', str(2.0 * a.t_scale)] + opts, out)
                 row = {'variant': name, 'density_ratio': ratio, 'nx': a.nx}
@@ -320,7 +325,6 @@ AIR_WATER = ['--rho1', '1000', '--density-ratio', str(1000 / 1.2), '--mu1', '1e-
 def study_isph_tank(a):
     """The runs of ``ISPH_TANK_RUNS`` with each projection of ``--tank-projection``,
     merged into ``isph_tank.json`` (a row replaces the one of the same run)."""
-    from mpsph.cli import run_in_subprocess
     path = os.path.join(a.out, 'isph_tank.json')
     rows = []
     if os.path.exists(path):
@@ -338,7 +342,7 @@ def study_isph_tank(a):
                 fluids = ['--density-ratio', str(ratio), '--viscosity-ratio', str(mu_ratio)]
                 if ratio == 'air/water':
                     scale, fluids = math.sqrt(0.01 / 9.81), AIR_WATER
-                res, proc = run_in_subprocess('hydrostatic_tank', [
+                res, proc = run_outside_measured_range('hydrostatic_tank', [
                     '--scheme', 'isph', '--projection', projection, '--nx', str(nx),
                     '--t-end', str(t_end * a.t_scale * scale), '--jitter', str(jitter)]
                     + fluids, out)
@@ -394,7 +398,6 @@ DROP_LONGER = [(1000, 2, 0.5), (1000, 3, 0.5), (1000, 5, 0.5), (1000, 6, 0.5), (
 
 
 def study_isph_drop(a):
-    from mpsph.cli import run_in_subprocess
     path = os.path.join(a.out, 'isph_drop.json')
     rows = []
     if os.path.exists(path):
@@ -415,7 +418,7 @@ def study_isph_drop(a):
                 args = ['--nx', str(nx), '--t-end', str(t_end)] + DROP_RATIOS[ratio][1] + opts
                 if ratio == 1000 and 'isph' not in opts:
                     args += WCSPH_1000
-                res, proc = run_in_subprocess('static_drop', args,
+                res, proc = run_outside_measured_range('static_drop', args,
                                               os.path.join(tmp, str(len(rows))))
                 row = {'density_ratio': ratio, 'variant': label, 'order': order,
                        'nx': nx, 't_end': t_end, 'args': args}
@@ -440,7 +443,6 @@ def study_isph_drop(a):
 def study_clustering(a):
     from pysph.solver.utils import get_files, load
     from mpsph.postprocess import nearest_distances
-    from mpsph.cli import run_in_subprocess
     kernels = {'cubic spline, h = 1.5Δx': ['--kernel', 'CubicSpline', '--hdx', '1.5'],
                'cubic spline, h = 2Δx': ['--kernel', 'CubicSpline', '--hdx', '2.0'],
                'quintic spline, h = 1.5Δx': ['--kernel', 'QuinticSpline', '--hdx', '1.5'],
@@ -449,7 +451,7 @@ def study_clustering(a):
     with tempfile.TemporaryDirectory() as tmp:
         for name, opts in kernels.items():
             out = os.path.join(tmp, str(len(rows)))
-            res, proc = run_in_subprocess('static_drop', [
+            res, proc = run_outside_measured_range('static_drop', [
                 '--nx', str(a.nx), '--t-end', str(0.5 * a.t_scale)] + opts, out)
             if res is None:
                 rows.append({'kernel': name, 'state': 'unstable'})

@@ -91,6 +91,11 @@ class MpsphCase(BlowUpGuard, Restart, Application):
     def add_user_options(self, group):
         group.add_argument('--nx', type=int, default=self.nx_default,
                            help=f'Resolution: {self.nx_help}.')
+        group.add_argument('--outside-measured-range', action='store_true',
+                           dest='outside_measured_range',
+                           help='Run options outside the range where the case was measured '
+                                'to meet its goals (docs/benchmarks/ratio_sweep.md), which '
+                                'it refuses otherwise; the results record which limit.')
         group.add_argument('--history-every', type=int, default=None, dest='history_every',
                            help=f'Steps between history records (the blow-up check and '
                                 f'the time series of results.json), 1..1e6 (default '
@@ -112,6 +117,30 @@ class MpsphCase(BlowUpGuard, Restart, Application):
         if unset:
             self.scheme.configure(**unset)
         self.consume_case_options()
+        self.outside_measured = [why for holds, why in self.measured_limits() if not holds]
+        if self.outside_measured and not self.options.outside_measured_range:
+            raise ParameterError(f'mpsph: {self.case_name}: {self.outside_measured[0]} '
+                                 f'(--outside-measured-range runs it anyway)')
+        for why in self.outside_measured:
+            print(f'mpsph: warning: outside the measured range: {why}', file=sys.stderr)
+
+    def measured_limits(self):
+        """``[(holds, why)]``: where the case was measured to meet its goals over its
+        options; ``why`` names the option, its limit and what was measured beyond it. A
+        run where one does not hold is refused before the code generation unless
+        ``--outside-measured-range``. By default the ratios of ``sweep_point`` against
+        ``mpsph/measured_ranges.json`` (``benchmarks/ratio_sweep.py``)."""
+        point = self.sweep_point()
+        if point is None:
+            return []
+        from mpsph.measured import ratio_limit
+        return [ratio_limit(*point)]
+
+    def sweep_point(self):
+        """``(sweep, density ratio, viscosity ratio, (their names))`` of this run in the
+        ratio sweep, or None (a case without ratios). A sweep is named after its case,
+        and after the scheme where that is not the case's default."""
+        return None
 
     def case_scheme_defaults(self):
         """The scheme options this run's case sets where the command line leaves them
@@ -288,6 +317,14 @@ class MpsphCase(BlowUpGuard, Restart, Application):
             self.record_history(self.solver, self.solver.count)
         self._save_history()
 
+    def recorded_parameters(self):
+        """``case_parameters()`` and, for a run outside the case's measured range, the
+        limits it is outside (``outside_measured_range``)."""
+        p = self.case_parameters()
+        if getattr(self, 'outside_measured', None):
+            p['outside_measured_range'] = self.outside_measured
+        return p
+
     def _save_history(self):
         counts = self.global_sum([np.sum(pa.tag == 0) for pa in self.particles])
         if getattr(self, 'rank', 0) != 0:
@@ -299,7 +336,7 @@ class MpsphCase(BlowUpGuard, Restart, Application):
                 'backend': backend_name(),
                 'ranks': getattr(self, 'num_procs', 1),
                 'particles': {pa.name: int(n) for pa, n in zip(self.particles, counts)},
-                'parameters': self.case_parameters(),
+                'parameters': self.recorded_parameters(),
                 'blew_up': getattr(self, 'blew_up', None)}
         with open(os.path.join(self.output_dir, 'history.json'), 'w') as f:
             json.dump(info, f)

@@ -11,11 +11,12 @@ def bhaga(eo, mo):
     4d × 8d box (gas sound speed 10 × the liquid's), with the harmonic-mean viscous
     term alone: the (∇u)ᵀ·∇μ term's explicit limit would take a 3 × (C) to 28 × (A)
     smaller step at 1000:1 with μ 100:1; without the bulk viscosity and at c0 = 10 √(gH)
-    (as measured)."""
+    (as measured). Outside the case's measured range (with the case's other defaults
+    it blows up at 1000:1: docs/benchmarks/ratio_sweep.md)."""
     return ['--eo', f'{eo:g}', '--mo', f'{mo:g}', '--density-ratio', '1000',
             '--viscosity-ratio', '100', '--width', '2', '--height', '4', '--centre-y', '0.75',
             '--c-ratio', '10', '--no-viscous-transpose', '--bulk-viscosity', '0',
-            '--mach-factor', '10']
+            '--mach-factor', '10', '--outside-measured-range']
 
 
 # Hysing's variants measured before the bulk viscosity and c0 = 20 √(gH) became the
@@ -26,9 +27,14 @@ UNDAMPED_C10 = ['--mach-factor', '10', '--bulk-viscosity', '0']
 # cavities' default
 NO_SHIFT = ['--shift', '0']
 
-# the static drop at the lecture's 1000:1 (μ 100:1), gas sound speed √1000 × the liquid's
+# the static drop at the lecture's 1000:1 (μ 100:1), gas sound speed √1000 × the liquid's:
+# outside the range where its Laplace jump is within 2 % (docs/benchmarks/ratio_sweep.md)
 RATIO_1000 = ['--t-end', '0.2', '--density-ratio', '1000', '--viscosity-ratio', '100',
-              '--c-ratio', '31.6228']
+              '--c-ratio', '31.6228', '--outside-measured-range']
+
+# the tank's WCSPH layers above 1:1, outside the range where they stay at rest (the
+# case's measured limit): the rows that show where the Θ and ρ-weighted forms fail
+WCSPH_TANK = ['--scheme', 'wcsph', '--outside-measured-range']
 
 # case: (list of (label, extra args)), resolutions, keys to tabulate (errors, or
 # metrics where a case has no reference: self-convergence across the resolutions)
@@ -40,14 +46,16 @@ PLAN = {
                     [10, 20, 40], ['laplace_dp', 'capillary_number']),
     'squircle': ([('', [])], [10, 20, 40], ['radius', 'S_contour', 'S_sph', 'circularity']),
     'layered_poiseuille': ([('', [])], [10, 20, 40], ['linf', 'l2']),
-    'hydrostatic_tank': ([('ratio 1', ['--density-ratio', '1']),
-                          ('ratio 10', []),
-                          ('ratio 10, theta p, p_b 10', ['--background-pressure', '10']),
+    'hydrostatic_tank': ([('ratio 1', ['--density-ratio', '1', '--scheme', 'wcsph']),
+                          ('ratio 10', WCSPH_TANK),
+                          ('ratio 10, theta p, p_b 10', WCSPH_TANK + ['--background-pressure',
+                                                                     '10']),
                           ('ratio 10, rho-weighted p, p_b 10',
-                           ['--pressure-form', 'density_weighted', '--background-pressure', '10']),
+                           WCSPH_TANK + ['--pressure-form', 'density_weighted',
+                                         '--background-pressure', '10']),
                           ('ratio 1000, rho-weighted p, p_b 10',
-                           ['--density-ratio', '1000', '--pressure-form', 'density_weighted',
-                            '--background-pressure', '10']),
+                           WCSPH_TANK + ['--density-ratio', '1000', '--pressure-form',
+                                         'density_weighted', '--background-pressure', '10']),
                           ('ratio 1000, ISPH, periodic, t 20',
                            ['--density-ratio', '1000', '--scheme', 'isph', '--t-end', '20']),
                           ('ratio 100, ISPH, periodic, t 20',

@@ -68,7 +68,8 @@ def assert_same(a, b, tol=1e-8):
 @pytest.mark.parametrize('case,args', [
     ('static_drop', ['--walls', '--nx', '6', '--max-steps', '20']),
     ('squircle', ['--walls', '--nx', '8', '--max-steps', '20']),
-    ('hydrostatic_tank', ['--closed', '--nx', '10', '--density-ratio', '1', '--max-steps', '20']),
+    ('hydrostatic_tank', ['--scheme', 'wcsph', '--closed', '--nx', '10', '--density-ratio', '1',
+                          '--max-steps', '20']),
 ])
 def test_two_ranks_match_serial(tmp_path, case, args):
     serial = run(case, args, tmp_path / 's')
@@ -91,11 +92,12 @@ def test_two_ranks_match_serial(tmp_path, case, args):
         assert rp['errors'][key] == pytest.approx(v, rel=1e-8, abs=1e-12), key
 
 
-@pytest.mark.parametrize('case,fix', [('static_drop', '--walls'),
-                                      ('hydrostatic_tank', '--closed'),
-                                      ('layered_poiseuille', 'serially')])
-def test_periodic_case_on_two_ranks_says_why(tmp_path, case, fix):
-    proc = run(case, ['--nx', '6', '--max-steps', '2'], tmp_path, ranks=2)
+@pytest.mark.parametrize('case,fix,extra', [('static_drop', '--walls', []),
+                                            ('hydrostatic_tank', '--closed',
+                                             ['--scheme', 'wcsph', '--density-ratio', '1']),
+                                            ('layered_poiseuille', 'serially', [])])
+def test_periodic_case_on_two_ranks_says_why(tmp_path, case, fix, extra):
+    proc = run(case, ['--nx', '6', '--max-steps', '2'] + extra, tmp_path, ranks=2)
     assert proc.returncode != 0
     assert 'makes no periodic ghosts' in proc.stderr and fix in proc.stderr
 

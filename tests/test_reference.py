@@ -113,3 +113,19 @@ def test_sessile_references_reject_bad_angles():
             sessile_cap(1.0, bad)
         with pytest.raises(ValueError, match='contact angle'):
             sessile_drop_profile(1.0, bad)
+
+
+def test_layered_channel_decay_rate_is_the_one_fluid_rate_and_solves_the_matching():
+    """One fluid (any interface height): λ1 = νπ²/H². Two layers: the root of
+    μ1k1 cot(k1a) + μ2k2 cot(k2b), between the limits of the layers alone."""
+    from mpsph.reference import layered_poiseuille_decay_rate
+    for a in (0.3, 0.5, 0.8):
+        assert layered_poiseuille_decay_rate(a, 1.0, 2.0, 0.5, 2.0, 0.5) == pytest.approx(
+            0.25 * math.pi ** 2, rel=1e-12)
+    a, b, rho1, mu1, rho2, mu2 = 0.5, 0.5, 1.0, 1.0, 1e-2, 0.1
+    lam = layered_poiseuille_decay_rate(a, a + b, rho1, mu1, rho2, mu2)
+    k1, k2 = math.sqrt(lam * rho1 / mu1), math.sqrt(lam * rho2 / mu2)
+    assert abs(mu1 * k1 / math.tan(k1 * a) + mu2 * k2 / math.tan(k2 * b)) < 1e-8 * mu1 / a
+    # slower than the lower layer between two walls (π²ν1/a²), faster than it between a
+    # wall and a free surface ((π/2)²ν1/a²)
+    assert 0.25 * math.pi ** 2 * mu1 / rho1 / a ** 2 < lam < math.pi ** 2 * mu1 / rho1 / a ** 2

@@ -120,7 +120,17 @@ def test_duplicate_names_and_no_phases():
     ('layered_poiseuille', ['--interface', '1.5'], "'interface'"),
     ('layered_poiseuille', ['--mu2', '-3'], "'mu2'"),
     ('hydrostatic_tank', ['--jitter', '0.5'], "'jitter' must satisfy 0.0 <= jitter <= 0.3"),
-    ('hydrostatic_tank', ['--projection', 'approximate'], '--projection approximate takes'),
+    ('hydrostatic_tank', ['--scheme', 'wcsph', '--projection', 'approximate'],
+     '--projection approximate takes'),
+    ('hydrostatic_tank', ['--scheme', 'wcsph'],
+     r'hydrostatic_tank: --density-ratio 10, --viscosity-ratio 100 is outside the range '
+     r'measured to meet the case.s goals: .*blew up.* at H/Δx 10 .*\(--outside-measured-range '
+     r'runs it anyway\)'),
+    ('static_drop', ['--density-ratio', '3'],
+     r"--density-ratio 3, --viscosity-ratio 1 is outside the range measured to meet the "
+     r"case's goals \(measured at --density-ratio 10, --viscosity-ratio 1\): Laplace error"),
+    ('rayleigh_taylor', ['--atwood', '0.5'], r'ρ_h/ρ_l \(from --atwood\) 3, --viscosity-ratio 1'),
+    ('layered_poiseuille', ['--mu2', '0.01'], r'ρ1/ρ2 1, μ1/μ2 100 is outside'),
     ('static_drop', ['--scheme', 'isph', '--walls'], r'periodic box on the CPU \(got --walls\)'),
     ('static_drop', ['--scheme', 'isph', '--opencl'], 'periodic box on the CPU'),
     ('static_drop', ['--scheme', 'isph', '--translate', '1'], '--translate takes --scheme wcsph'),

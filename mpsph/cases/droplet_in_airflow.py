@@ -69,6 +69,9 @@ class DropletInAirflow(SessileDrop):
         # the air's c0 is mach × U; the liquid's is that over c_ratio
         self.c0 = self.mach_factor * self.U / self.c_ratio
 
+    def sweep_point(self):
+        return None          # not in the ratio sweep (the sessile drop's range is not its)
+
     def case_parameters(self):
         p = super().case_parameters()
         p.update(ca=self.ca, U=self.U, pressure_gradient=self.G,

@@ -15,8 +15,10 @@ mixing: the fraction of particles more than 2h on the wrong side of the interfac
 A stability test: whether the layers stay at rest depends on the pressure term and the
 background pressure (measured: ``docs/benchmarks/stability.md``, "The tank at rest").
 
-Schemes (``--scheme``): ``wcsph`` (default: the Θ scheme, one array per layer) and
-``isph`` (the projection with both layers in one array). ISPH starts at p = 0 and
+Schemes (``--scheme``): ``isph`` (default: the projection with both layers in one
+array, at rest at every density ratio from 1 to 1000 and air over water) and ``wcsph``
+(the Θ scheme, one array per layer, which leaves rest above 1:1: its measured limit,
+``docs/benchmarks/ratio_sweep.md``). ISPH starts at p = 0 and
 takes its pressure from the first projection (measured: a start at the exact
 hydrostatic pressure, the warm start of that solve, leaves the OpenCL and OpenMP fields
 2.7e-8 apart after 20 steps at 1000:1, against 5e-12 from p = 0); it has no equation of
@@ -38,6 +40,7 @@ from mpsph.case import subplots
 from mpsph.scenes import PeriodicChannelCase
 from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_scheme
 from mpsph.checks import ParameterError, check_positive, check_range
+from mpsph.measured import MEASURED_HELP as MEASURED
 
 
 def hydrostatic_pressure(y, H, a, rho1, rho2, g):
@@ -62,10 +65,10 @@ class HydrostaticTank(PeriodicChannelCase):
         group.add_argument('--g', type=float, default=1.0, help='Gravity g.')
         group.add_argument('--rho1', type=float, default=1.0, help='Heavy-fluid density.')
         group.add_argument('--density-ratio', type=float, default=10.0,
-                           dest='density_ratio', help='ρ1/ρ2, 1..1e4.')
+                           dest='density_ratio', help='ρ1/ρ2, 1..1e4' + MEASURED)
         group.add_argument('--mu1', type=float, default=0.01, help='Heavy-fluid viscosity.')
         group.add_argument('--viscosity-ratio', type=float, default=100.0,
-                           dest='viscosity_ratio', help='μ1/μ2, 1e-3..1e4.')
+                           dest='viscosity_ratio', help='μ1/μ2, 1e-3..1e4' + MEASURED)
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='c0 of the heavy fluid / sqrt(gH).')
         group.add_argument('--t-end', type=float, default=2.0, dest='t_end',
@@ -109,6 +112,10 @@ class HydrostaticTank(PeriodicChannelCase):
                     "OpenCL fails making its periodic ghosts, clCreateBuffer "
                     "INVALID_BUFFER_SIZE); use --closed on a GPU")
 
+    def sweep_point(self):
+        sweep = 'hydrostatic_tank' if self.method == 'isph' else 'hydrostatic_tank wcsph'
+        return (sweep, self.ratio, self.mu_ratio, ('--density-ratio', '--viscosity-ratio'))
+
     def case_parameters(self):
         s = self.scheme.scheme
         p = dict(nx=self.nx, height=self.H, g=self.g, rho1=self.rho1,
@@ -125,7 +132,7 @@ class HydrostaticTank(PeriodicChannelCase):
     def create_scheme(self):
         wcsph = ThetaWCSPHScheme(walls=['wall'], dim=2)
         isph = ISPHProjectionScheme(fluid='fluid', walls=['wall'], dim=2)
-        return choose_scheme('wcsph', wcsph=wcsph, isph=isph)
+        return choose_scheme('isph', wcsph=wcsph, isph=isph)
 
     def configure_scheme(self):
         phases = [Phase('heavy', self.rho1, self.mu1, self.c0),

@@ -6,7 +6,9 @@ body force per unit mass g (force per volume f_k = ρ_k g). The steady profile
 is exact (``mpsph.reference.layered_poiseuille_velocity``); it needs the shear
 stress to be continuous at the interface, which the harmonic-mean viscosity
 gives. Metric: L∞ error of u(y) against the exact profile, relative to its
-maximum, at the end of the run (t_end ≈ 3 slowest viscous decay times).
+maximum, at the end of the run: by default when the start-up from rest has decayed to
+1e-3 of the steady profile, t_end = ln(10³)/λ1, λ1 the slowest decay rate of the
+two-layer problem (``mpsph.reference.layered_poiseuille_decay_rate``).
 
 Defaults (``shared/reference``): H = 1, a = 0.5, μ1 = 1, μ2 = 0.1 (μ1/μ2 = 10),
 ρ = 1, g = 1, no surface tension (a flat interface has no curvature). ``--nx``
@@ -17,7 +19,7 @@ import math
 import numpy as np
 from mpsph.case import subplots
 from mpsph.scenes import PeriodicChannelCase
-from mpsph.reference import layered_poiseuille_velocity
+from mpsph.reference import layered_poiseuille_decay_rate, layered_poiseuille_velocity
 from mpsph.schemes import Phase, ThetaWCSPHScheme
 from mpsph.checks import check_positive, check_range
 
@@ -41,7 +43,8 @@ class LayeredPoiseuille(PeriodicChannelCase):
         group.add_argument('--g', type=float, default=1.0,
                            help='Driving body force per unit mass (along x).')
         group.add_argument('--t-end', type=float, default=None, dest='t_end',
-                           help='End time (default: 3 slowest viscous decay times).')
+                           help='End time (default: the start-up decayed to 1e-3, '
+                                'ln(10³)/λ1 with λ1 the slowest decay rate).')
 
     def consume_case_options(self):
         o = self.options
@@ -57,11 +60,11 @@ class LayeredPoiseuille(PeriodicChannelCase):
         y = np.linspace(0, self.H, 201)
         self.u_max = float(np.max(self._exact(y)))
         if o.t_end is None:
-            # slowest decay ~ the thicker/less viscous layer's (b/π)^2/ν, doubled
-            b = self.H - self.a
-            tau = max((self.a / math.pi) ** 2 * self.rho1 / self.mu1,
-                      (b / math.pi) ** 2 * self.rho2 / self.mu2) * 4
-            self.t_end = 3 * tau
+            # the start-up's slowest mode down to 1e-3 (a run that stops earlier measures
+            # its own transient: at equal viscosities 3 × (H/π)²/ν left 4.3 % at nx 20)
+            lam = layered_poiseuille_decay_rate(self.a, self.H, self.rho1, self.mu1,
+                                                self.rho2, self.mu2)
+            self.t_end = math.log(1e3) / lam
         else:
             self.t_end = check_positive('t_end', o.t_end)
         self.width = 12 * self.dx
@@ -69,6 +72,10 @@ class LayeredPoiseuille(PeriodicChannelCase):
     def _exact(self, y):
         return layered_poiseuille_velocity(y, self.a, self.H, self.mu1, self.mu2,
                                            self.rho1 * self.g, self.rho2 * self.g)
+
+    def sweep_point(self):
+        return ('layered_poiseuille', self.rho1 / self.rho2, self.mu1 / self.mu2,
+                ('ρ1/ρ2', 'μ1/μ2'))
 
     def case_parameters(self):
         return dict(nx=self.nx, height=self.H, interface=self.a, mu1=self.mu1,

@@ -171,6 +171,11 @@ class RayleighTaylor(MpsphCase):
                 f"mpsph: --linear needs a small amplitude, k a <= 0.2 (amplitude <= "
                 f"{0.2 / (2 * math.pi):.4f} W; got {self.amplitude:g})")
 
+    def sweep_point(self):
+        # the sweep's density ratio ρ_h/ρ_l = (1 + A)/(1 − A)
+        return ('rayleigh_taylor', (1 + self.atwood) / (1 - self.atwood), self.nu_ratio,
+                ('ρ_h/ρ_l (from --atwood)', '--viscosity-ratio'))
+
     def case_parameters(self):
         return dict(nx=self.nx, re=self.re, re_length=self.re_length, atwood=self.atwood,
                     rho_heavy=self.rho_h, rho_light=self.rho_l, nu_heavy=self.nu_h,

@@ -43,6 +43,7 @@ from mpsph.case import MpsphCase, subplots
 from mpsph.reference import (HYSING_CASE1, HYSING_CASE1_POINTS, bubble_numbers,
                              from_eo_mo, hysing_case1_series)
 from mpsph.checks import ParameterError, check_choice, check_positive, check_range
+from mpsph.measured import MEASURED_HELP as MEASURED
 
 OUTPUT_EVERY = 0.05          # time between the outputs the circularity is measured on
 
@@ -92,11 +93,11 @@ class RisingBubble(MpsphCase):
         group.add_argument('--rho-liquid', type=float, default=h['rho1'], dest='rho1',
                            help='Liquid density ρ1.')
         group.add_argument('--density-ratio', type=float, default=h['rho1'] / h['rho2'],
-                           dest='density_ratio', help='ρ1/ρ2, 1..1e4.')
+                           dest='density_ratio', help='ρ1/ρ2, 1..1e4' + MEASURED)
         group.add_argument('--mu-liquid', type=float, default=h['mu1'], dest='mu1',
                            help='Liquid viscosity μ1.')
         group.add_argument('--viscosity-ratio', type=float, default=h['mu1'] / h['mu2'],
-                           dest='viscosity_ratio', help='μ1/μ2, 1e-3..1e4.')
+                           dest='viscosity_ratio', help='μ1/μ2, 1e-3..1e4' + MEASURED)
         group.add_argument('--sigma', type=float, default=h['sigma'], help='Surface tension σ.')
         group.add_argument('--g', type=float, default=h['g'], help='Gravity g (downwards).')
         group.add_argument('--eo', type=float, default=None,
@@ -159,6 +160,10 @@ class RisingBubble(MpsphCase):
             ('sigma', h['sigma']), ('g', h['g']), ('radius', h['radius']),
             ('width', h['width']), ('height', h['height']), ('centre_y', h['centre'][1])))
             and p['side_walls'] == 'slip')
+
+    def sweep_point(self):
+        return (self.case_name, self.ratio, self.mu_ratio,
+                ('--density-ratio', '--viscosity-ratio'))
 
     def case_parameters(self):
         d = 2 * self.radius

@@ -74,6 +74,7 @@ from mpsph.case import MpsphCase, subplots
 from mpsph.reference import sessile_cap, sessile_drop_profile
 from mpsph.schemes import plane_wall_geometry
 from mpsph.checks import ParameterError, check_positive, check_range
+from mpsph.measured import MEASURED_HELP as MEASURED
 
 N_OUTPUTS = 20
 
@@ -130,9 +131,9 @@ class SessileDrop(MpsphCase):
                            help='Oh = μ_L/√(ρ_L σ R0), 1e-3..10: sets μ_L.')
         group.add_argument('--density-ratio', type=float, default=d['density_ratio'],
                            dest='density_ratio',
-                           help='ρ_L/ρ_G, 1..1e4.')
+                           help='ρ_L/ρ_G, 1..1e4' + MEASURED)
         group.add_argument('--viscosity-ratio', type=float, default=d['viscosity_ratio'],
-                           dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4.')
+                           dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4' + MEASURED)
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='Liquid c0 over max(√(σ/(ρ_L R0)), √(g R0)), 1..1000.')
         group.add_argument('--c-ratio', type=float, default=None, dest='c_ratio',
@@ -237,6 +238,10 @@ class SessileDrop(MpsphCase):
             x, y = cap['R'] * np.sin(t), cap['yc'] + cap['R'] * np.cos(t)
             return dict(cap, x=x, y=y)
         return sessile_drop_profile(area, math.radians(theta), lc)
+
+    def sweep_point(self):
+        return ('sessile_drop', self.ratio, self.mu_ratio,
+                ('--density-ratio', '--viscosity-ratio'))
 
     def case_parameters(self):
         return dict(nx=self.nx, theta=self.theta, eo=self.eo, radius=self.R0,

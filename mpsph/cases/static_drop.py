@@ -52,6 +52,10 @@ class StaticDrop(PeriodicDropCase):
     def geometry_parameters(self):
         return {'radius': self.R, 'translate': self.translate}
 
+    def sweep_point(self):
+        sweep = 'static_drop' if self.method == 'wcsph' else f'static_drop {self.method}'
+        return (sweep, self.ratio, self.mu_ratio, ('--density-ratio', '--viscosity-ratio'))
+
     def case_parameters(self):
         p = super().case_parameters()
         s = self.scheme.scheme

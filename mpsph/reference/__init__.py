@@ -1,5 +1,6 @@
 """Reference solutions and data, each formula once (imported by tests and cases)."""
-from .analytic import (laplace_pressure_jump, layered_poiseuille_velocity,  # noqa: F401
+from .analytic import (laplace_pressure_jump, layered_poiseuille_decay_rate,  # noqa: F401
+                       layered_poiseuille_velocity,
                        rayleigh_taylor_growth_rate, sessile_cap, sessile_drop_profile,
                        squircle_equilibrium)
 from .heated_cavity import DE_VAHL_DAVIS  # noqa: F401

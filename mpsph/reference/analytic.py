@@ -45,6 +45,36 @@ def layered_poiseuille_velocity(y, a, H, mu1, mu2, f1, f2=None):
     return np.where(y <= a, u1, u2)
 
 
+def layered_poiseuille_decay_rate(a, H, rho1, mu1, rho2, mu2):
+    r"""Slowest decay rate λ1 of the two-layer channel's start-up, u − u_steady ∝ e^{−λ1 t}.
+
+    Each layer's mode solves ρ_k λ u = −μ_k u'' with no slip at its wall:
+    :math:`u_1 = A \sin(k_1 y)`, :math:`u_2 = B \sin(k_2 (H - y))`,
+    :math:`k_j = \sqrt{λ ρ_j/μ_j}`; continuity of u and of μu' at y = a gives
+
+    .. math:: \mu_1 k_1 \cot(k_1 a) + \mu_2 k_2 \cot(k_2 b) = 0,
+
+    whose left side falls from μ1/a + μ2/b > 0 at λ → 0 to −∞ at the first pole of
+    either cotangent: its first root is λ1 (one fluid: λ1 = νπ²/H²). The start-up
+    from rest decays by e^{−λ1 t} once the faster modes are gone, which sets how long a
+    run must be to compare with the steady profile.
+    """
+    b = H - a
+
+    def f(lam):
+        k1, k2 = math.sqrt(lam * rho1 / mu1), math.sqrt(lam * rho2 / mu2)
+        return mu1 * k1 / math.tan(k1 * a) + mu2 * k2 / math.tan(k2 * b)
+
+    pole = min(math.pi ** 2 * mu1 / (rho1 * a * a), math.pi ** 2 * mu2 / (rho2 * b * b))
+    lo, hi = 0.0, pole          # f(lo) > 0 > f(hi): bisection to round-off
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        lo, hi = (mid, hi) if f(mid) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 def _rt_matrix(n, k, g, rho_h, rho_l, mu_h, mu_l):
     """The interface conditions of one normal mode (see rayleigh_taylor_growth_rate)."""
     q_l = math.sqrt(k * k + n * rho_l / mu_l)

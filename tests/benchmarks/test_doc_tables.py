@@ -20,6 +20,8 @@ TABLES = [('stability', 'tank_noise', 'stability/tank_noise.json', 'noise_table'
            'stability.md'),
           ('stability', 'isph_drop', 'stability/isph_drop.json', 'isph_drop_table',
            'stability.md'),
+          ('ratio_sweep', 'ratio_sweep', 'ratio_sweep/ratio_sweep.json', 'sweep_table',
+           'ratio_sweep.md'),
           ('scaling', 'scaling', 'scaling/scaling.json', 'scaling_table', 'scaling.md'),
           ('mpi_scaling', 'mpi', 'mpi/mpi_scaling.json', 'mpi_table', 'scaling.md')]
 

@@ -38,14 +38,15 @@ def run_small(name, tmp_path, extra=(), steps=5):
 VARIANTS = [('static_drop', ['--density', 'mass']), ('heated_cavity', ['--ga', '0.2']),
             ('sessile_drop', ['--no-gas']),
             ('sessile_drop', ['--wall-color-model', 'extension']),
+            ('hydrostatic_tank', ['--scheme', 'wcsph', '--outside-measured-range']),
             ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000']),
             ('hydrostatic_tank', ['--scheme', 'isph', '--closed', '--density-ratio', '1000',
                                   '--projection', 'approximate'])]
-# PySPH's mirror domain manager; ISPH's periodic ghosts
-CPU_ONLY = [('cavity', ['--walls', 'ghost']), ('hydrostatic_tank', ['--scheme', 'isph']),
-            ('static_drop', ['--scheme', 'isph'])]
+# PySPH's mirror domain manager; ISPH's periodic ghosts (the tank's defaults)
+CPU_ONLY = [('cavity', ['--walls', 'ghost']), ('static_drop', ['--scheme', 'isph'])]
+CPU_ONLY_DEFAULTS = {'hydrostatic_tank'}
 OPENMP_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS + CPU_ONLY
-OPENCL_RUNS = [(n, []) for n in sorted(SMALL)] + VARIANTS
+OPENCL_RUNS = [(n, []) for n in sorted(SMALL) if n not in CPU_ONLY_DEFAULTS] + VARIANTS
 
 
 @pytest.mark.parametrize('name, extra', OPENMP_RUNS)
@@ -136,6 +137,7 @@ def test_blow_up_stops_with_a_clear_message_and_keeps_output(tmp_path):
     os.utime(stale, (time.time() - 3600, time.time() - 3600))
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '10',
            '--density-ratio', '1000', '--viscosity-ratio', '100', '--c-ratio', '1',
+           '--outside-measured-range',
            '--t-end', '0.2', '--openmp', '-d', str(tmp_path), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3, proc.stderr[-2000:]
@@ -157,7 +159,8 @@ def test_divergence_inside_pysph_is_reported_as_a_blow_up(tmp_path):
     import sys
     cmd = [sys.executable, '-m', 'mpsph.cli', 'run', 'static_drop', '--nx', '6',
            '--density', 'mass', '--density-ratio', '1000', '--viscosity-ratio', '100',
-           '--c-ratio', '31.6', '--t-end', '0.01', '--openmp', '-d', str(tmp_path), '-q']
+           '--c-ratio', '31.6', '--t-end', '0.01', '--outside-measured-range', '--openmp', '-d',
+           str(tmp_path), '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 3, proc.stderr[-2000:]
     msg = proc.stderr.strip().splitlines()[-1]

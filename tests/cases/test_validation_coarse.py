@@ -13,7 +13,7 @@ def test_static_drop_laplace_jump_within_1_percent_at_R_over_dx_10(tmp_path):
 
 
 def test_layered_poiseuille_within_3_percent_at_20_across(tmp_path):
-    """Measured: L∞ 1.6 % of the peak velocity (L2 1.0 %)."""
+    """Measured: L∞ 1.5 % of the peak velocity (L2 0.95 %), to the start-up decayed to 1e-3."""
     res, _ = run_cli('layered_poiseuille', ['--nx', '20'], tmp_path)
     assert res['errors']['linf'] < 0.03, res['errors']
 
@@ -31,14 +31,16 @@ def test_hydrostatic_tank_at_rest_and_where_the_theta_pressure_form_fails(tmp_pa
     10 ρ1gH stays at rest (2.4e-3, noise 0.65 %) while the lecture's Θ form leaves it
     (0.017 sqrt(gH) at t = 0.5, 2.0 at t = 2): the failure this test pins down. (At
     nx = 20 both forms reach ~0.19 sqrt(gH) by t = 2: docs/validation.)"""
-    rest, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--density-ratio', '1'],
-                      tmp_path / 'r1')
+    wcsph = ['--nx', '10', '--scheme', 'wcsph']
+    rest, _ = run_cli('hydrostatic_tank', wcsph + ['--density-ratio', '1'], tmp_path / 'r1')
     assert rest['errors']['velocity'] < 1.5e-3 and rest['errors']['pressure_noise'] < 0.015
-    dw, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--pressure-form', 'density_weighted',
-                                         '--background-pressure', '10'], tmp_path / 'dw')
+    # above 1:1 the WCSPH layers are outside the case's measured range (refused without)
+    wcsph.append('--outside-measured-range')
+    dw, _ = run_cli('hydrostatic_tank', wcsph + ['--pressure-form', 'density_weighted',
+                                                 '--background-pressure', '10'], tmp_path / 'dw')
     assert dw['errors']['velocity'] < 6e-3 and dw['errors']['pressure_noise'] < 0.015
     assert dw['errors']['mixing'] == 0.0
-    theta, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--background-pressure', '10'],
+    theta, _ = run_cli('hydrostatic_tank', wcsph + ['--background-pressure', '10'],
                        tmp_path / 'th')
     assert theta['parameters']['pressure'] == 'theta'
     assert theta['errors']['velocity'] > 0.5, theta['errors']

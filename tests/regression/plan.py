@@ -26,6 +26,12 @@ SMALL_NX = {'static_drop': 6, 'squircle': 8, 'layered_poiseuille': 8, 'hydrostat
 CPU_ONLY = re.compile(r'ghost walls|ISPH, periodic|^scheme isph$')
 
 
+def cpu_only(case, label):
+    """Whether a run is recorded on OpenMP alone: ``CPU_ONLY``'s labels and the tank's
+    defaults (ISPH, periodic)."""
+    return bool(CPU_ONLY.search(label)) or (case, label) == ('hydrostatic_tank', 'defaults')
+
+
 def slug(case, label):
     text = re.sub(r'[^a-z0-9]+', '_', f'{case} {label}'.lower().replace('θ', 'theta')
                   .replace('√', 'sqrt'))
@@ -39,7 +45,8 @@ OPTIONS = {
                     ['--pressure-form', 'density_weighted'], ['--walls'], ['--dim', '3'],
                     ['--kernel', 'QuinticSpline', '--hdx', '1.0'], ['--scheme', 'isph']],
     'squircle': [['--walls']],
-    'hydrostatic_tank': [['--closed'], ['--density', 'continuity', '--delta', '0.1'],
+    'hydrostatic_tank': [['--scheme', 'wcsph', '--closed'],
+                         ['--scheme', 'wcsph', '--density', 'continuity', '--delta', '0.1'],
                          ['--scheme', 'isph', '--closed', '--density-ratio', '1000'],
                          ['--scheme', 'isph', '--closed', '--density-ratio', '1000',
                           '--projection', 'approximate']],
@@ -117,7 +124,7 @@ def equation_classes(case, args):
         return out
     app = load_case(case)()
     with tempfile.TemporaryDirectory() as tmp:
-        app.set_args(list(args) + ['-d', tmp, '-q'])
+        app.set_args(list(args) + ['--outside-measured-range', '-d', tmp, '-q'])
         app._parse_command_line(force=True)
         app._process_command_line()
         return names(app.create_equations())

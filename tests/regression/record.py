@@ -10,14 +10,16 @@ import tempfile
 
 import numpy as np
 
-from tests.regression.plan import (BACKENDS, CPU_ONLY, FIELDS, MANIFEST, STEPS, fields,
+from tests.regression.plan import (BACKENDS, FIELDS, MANIFEST, STEPS, cpu_only, fields,
                                    runs)
 
 
 def run(case, args, out):
-    """``mpsph run`` in a fresh process (one OpenMP thread); '' or the failure's line."""
+    """``mpsph run`` in a fresh process (one OpenMP thread); '' or the failure's line.
+    With ``--outside-measured-range``: the record is of fields, whatever a case's goals."""
     import subprocess
-    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case] + args + ['-d', out, '-q']
+    cmd = [sys.executable, '-m', 'mpsph.cli', 'run', case] + args + [
+        '--outside-measured-range', '-d', out, '-q']
     proc = subprocess.run(cmd, capture_output=True, text=True,
                           env=dict(os.environ, OMP_NUM_THREADS='1'))
     if proc.returncode not in (0, 4):      # 4: a finished run whose state is no case's
@@ -47,7 +49,7 @@ def main(argv=None):
         with open(MANIFEST) as f:
             manifest = {m['id']: m for m in json.load(f)['runs']}
     jobs = [(rid, case, label, args, b) for rid, case, label, args in plan
-            for b in a.backends if not (b != 'openmp' and CPU_ONLY.search(label))]
+            for b in a.backends if not (b != 'openmp' and cpu_only(case, label))]
     with tempfile.TemporaryDirectory() as tmp, \
             concurrent.futures.ProcessPoolExecutor(a.jobs) as pool:
         futures = [pool.submit(record_one, *job, tmp) for job in jobs]

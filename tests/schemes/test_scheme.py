@@ -190,7 +190,8 @@ def test_a_continuity_tank_starts_hydrostatic(tmp_path):
     import numpy as np
     from mpsph.cases.hydrostatic_tank import hydrostatic_pressure
     from mpsph.postprocess import load_last
-    res, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--max-steps', '1', '--density',
+    res, _ = run_cli('hydrostatic_tank', ['--nx', '10', '--max-steps', '1', '--scheme', 'wcsph',
+                                          '--outside-measured-range', '--density',
                                           'continuity'], tmp_path)
     par = res['parameters']
     heavy = load_last(glob.glob(str(tmp_path / '*.hdf5')))['arrays']['heavy']
