@@ -11,7 +11,7 @@ point is classified by numbers:
 * ``refused``: the case refused the options up front even with
   ``--outside-measured-range`` (``mpsph: error``: the message is recorded);
 * ``over budget``: a probe of its first 200 steps estimates more than ``--budget``
-  seconds to its end (its time per step × the steps left at its step size; the explicit
+  seconds to its end (its stepping time × t_end over the time it reached; the explicit
   step shrinks with the light phase's sound speed and the larger kinematic viscosity).
 
 Every point runs with ``--outside-measured-range``; beside its state each row records
@@ -162,14 +162,14 @@ OVERRIDE = '--outside-measured-range'
 
 
 def estimated_wall(out, args):
-    """Seconds to t_end from a probe of ``PROBE_STEPS`` steps: its time per step × the
-    steps to t_end at its last step size."""
+    """Seconds to t_end from a probe of ``PROBE_STEPS`` steps: its stepping time × t_end
+    over the time it reached (its mean step size held)."""
     with open(os.path.join(out, 'results.json')) as f:
         res = json.load(f)
     with open(os.path.join(out, 'history.json')) as f:
         t = json.load(f)['history'][-1]['t']
     t_end = res['parameters'].get('t_end') or float(args[args.index('--t-end') + 1])
-    return res['wall_time_s'] / res['steps'] * res['steps'] * t_end / t
+    return res['wall_time_s'] * t_end / t
 
 
 def run_point(key, r, m, budget, tmp):
@@ -187,6 +187,8 @@ def run_point(key, r, m, budget, tmp):
     last = (proc.stderr.strip().splitlines() or ['failed'])[-1]
     if proc.returncode == 2 and last.startswith('mpsph: error'):
         return dict(row, state='refused', why=last)
+    if proc.returncode == 3:                 # blew up within the probe
+        return dict(row, state='unstable', why=last[:300])
     if proc.returncode == 0:
         row['estimated_s'] = round(estimated_wall(out + '_probe', args), 1)
         if row['estimated_s'] > budget:
@@ -211,8 +213,8 @@ def run_point(key, r, m, budget, tmp):
         if applies is None or applies(r, m):
             try:
                 values[name] = float(value(res, hist))
-            except (KeyError, TypeError):
-                values[name] = math.nan
+            except (KeyError, TypeError, ValueError, IndexError, ArithmeticError):
+                values[name] = math.nan         # not measured: the goal fails
     row.update(values=values, steps=res.get('steps'), particles=res.get('particles'))
     return classify(row)
 
@@ -261,7 +263,8 @@ def refusal(key, args, tmp):
     raise AssertionError(f'{key} {args}: set up without reaching the code generation')
 
 
-RANGES = os.path.join(os.path.dirname(doc_tables.DOCS), '..', 'mpsph', 'measured_ranges.json')
+RANGES = os.path.join(os.path.dirname(os.path.dirname(doc_tables.DOCS)), 'mpsph',
+                      'measured_ranges.json')     # this checkout's (mpsph.measured.PATH)
 
 
 def point_why(row, budget):
@@ -336,8 +339,10 @@ def save(out, rows, budget):
 
 def study_run(a):
     os.makedirs(a.out, exist_ok=True)
-    rows = load(a.out) if a.resume else []
-    done = {(r['case'], r['density_ratio'], r['viscosity_ratio']) for r in rows}
+    # the other points stay: a run of some cases or ratios replaces those alone
+    rows = load(a.out) if os.path.exists(data_path(a.out)) else []
+    done = {(r['case'], r['density_ratio'], r['viscosity_ratio']) for r in rows} \
+        if a.resume else set()
     points = [(k, r, m) for k in a.cases for r in grid(k)[0] for m in grid(k)[1]
               if (a.ratios is None or r in a.ratios) and (a.viscosity_ratios is None or
                                                           m in a.viscosity_ratios)
@@ -350,9 +355,11 @@ def study_run(a):
                    for k, r, m in points}
         for fut in concurrent.futures.as_completed(futures):
             row = fut.result()
-            rows.append(row)
+            rows = [r for r in rows if (r['case'], r['density_ratio'], r['viscosity_ratio'])
+                    != futures[fut]] + [row]
             save(a.out, rows, a.budget)
-            print(f"{row['case']:24s} ratio {row['density_ratio']:5g} μ {row['viscosity_ratio']:5g}"
+            print(f"{row['case']:24s} ratio {row['density_ratio']:5g} "
+                  f"μ {row['viscosity_ratio']:5g}"
                   f" {row['state']:11s} {row.get('wall_s', '')} s {row.get('why', '')}",
                   flush=True)
     finish(a.out, rows, a.budget)
@@ -449,7 +456,8 @@ def chart(rows, path):
         ax.set_title(k, fontsize=9)
         ax.set_ylabel('density ratio', fontsize=8)
         ax.set_xlabel('viscosity ratio', fontsize=8)
-    fig.suptitle('green meets its goal · yellow misses · red blow-up · grey refused up front · '
+    fig.suptitle('green meets its goal · yellow misses · red blow-up · '
+                 'grey refused up front · '
                  'blue over the time budget (number: the first goal\'s value)', fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -477,7 +485,8 @@ def main(argv=None):
     ap.add_argument('--budget', type=float, default=300.0,
                     help='seconds per run (estimated from a probe of its first steps)')
     ap.add_argument('--jobs', type=int, default=2)
-    ap.add_argument('--resume', action='store_true', help='keep the points already run')
+    ap.add_argument('--resume', action='store_true',
+                    help='skip the points already in the JSON (else they are run again)')
     ap.add_argument('--out', default=os.path.join(doc_tables.DOCS, FOLDER))
     a = ap.parse_args(argv)
     {'run': study_run, 'limits': study_limits,

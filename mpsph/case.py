@@ -64,6 +64,8 @@ class MpsphCase(BlowUpGuard, Restart, Application):
     nx_help = 'particles across the characteristic length'
     nx_range = (4, 2000)
     history_every = 10
+    # whether the case's ratios are in benchmarks/ratio_sweep.py (their help says so)
+    swept = False
     # scheme options the case sets where the command line leaves them unset
     # (``--[no-]OPTION`` still decides): {option: value}
     scheme_defaults = {}
@@ -121,7 +123,7 @@ class MpsphCase(BlowUpGuard, Restart, Application):
         if self.outside_measured and not self.options.outside_measured_range:
             raise ParameterError(f'mpsph: {self.case_name}: {self.outside_measured[0]} '
                                  f'(--outside-measured-range runs it anyway)')
-        for why in self.outside_measured:
+        for why in self.outside_measured if getattr(self, 'rank', 0) == 0 else ():
             print(f'mpsph: warning: outside the measured range: {why}', file=sys.stderr)
 
     def measured_limits(self):

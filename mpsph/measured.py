@@ -26,7 +26,7 @@ def load(path=PATH):
 
 def _around(grid, x):
     """The measured values bracketing ``x`` (one if ``x`` is on the grid), or None
-    outside it. A relative tolerance of 1e-9 takes 1000/1.2 … as on a point."""
+    outside it. On the grid to a relative 1e-9 (ρ_h/ρ_l from an Atwood number: 1.8000…03)."""
     for g in grid:
         if abs(x - g) <= 1e-9 * g:
             return [g]
@@ -61,8 +61,8 @@ def ratio_limit(sweep, r, m, names=('density ratio', 'viscosity ratio'), data=No
         for mc in ms:
             p = s['points'].get(point_key(rc, mc))
             if p is None or p['state'] != 'meets':
-                at = '' if (len(rs), len(ms)) == (1, 1) else f" (measured at {rn} {rc:g}, " \
-                                                           f"{mn} {mc:g})"
+                at = ('' if (len(rs), len(ms)) == (1, 1) else
+                      f" (measured at {rn} {rc:g}, {mn} {mc:g})")
                 what = 'not measured' if p is None else p['why']
                 return False, (f"{where} is outside the range measured to meet the case's "
                                f"goals{at}: {what} at {s['resolution']} "

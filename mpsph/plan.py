@@ -11,12 +11,11 @@ def bhaga(eo, mo):
     4d × 8d box (gas sound speed 10 × the liquid's), with the harmonic-mean viscous
     term alone: the (∇u)ᵀ·∇μ term's explicit limit would take a 3 × (C) to 28 × (A)
     smaller step at 1000:1 with μ 100:1; without the bulk viscosity and at c0 = 10 √(gH)
-    (as measured). Outside the case's measured range (with the case's other defaults
-    it blows up at 1000:1: docs/benchmarks/ratio_sweep.md)."""
+    (as measured)."""
     return ['--eo', f'{eo:g}', '--mo', f'{mo:g}', '--density-ratio', '1000',
             '--viscosity-ratio', '100', '--width', '2', '--height', '4', '--centre-y', '0.75',
             '--c-ratio', '10', '--no-viscous-transpose', '--bulk-viscosity', '0',
-            '--mach-factor', '10', '--outside-measured-range']
+            '--mach-factor', '10']
 
 
 # Hysing's variants measured before the bulk viscosity and c0 = 20 √(gH) became the

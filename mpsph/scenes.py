@@ -31,10 +31,11 @@ class PeriodicDropCase(MpsphCase):
         group.add_argument('--sigma', type=float, default=1.0, help='Surface tension σ.')
         group.add_argument('--rho', type=float, default=1.0, help='Drop density.')
         group.add_argument('--mu', type=float, default=self.mu_default, help='Drop viscosity.')
+        measured = MEASURED if self.swept else '.'
         group.add_argument('--density-ratio', type=float, default=1.0,
-                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4' + MEASURED)
+                           dest='density_ratio', help='ρ_drop/ρ_matrix, 1..1e4' + measured)
         group.add_argument('--viscosity-ratio', type=float, default=1.0,
-                           dest='viscosity_ratio', help='μ_drop/μ_matrix, 1e-3..1e4' + MEASURED)
+                           dest='viscosity_ratio', help='μ_drop/μ_matrix, 1e-3..1e4' + measured)
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='c0 / sqrt(σ/(ρ R)), the inverse capillary Mach number.')
         group.add_argument('--c-ratio', type=float, default=1.0, dest='c_ratio',

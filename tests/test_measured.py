@@ -27,7 +27,11 @@ def test_between_points_every_corner_must_hold():
     assert not holds and '(measured at --density-ratio 10, --viscosity-ratio 10)' in why
     holds, why = limit(30, 1)                    # (100, 1) over budget
     assert not holds and 'est. 900 s' in why
-    assert not limit(30, 5)[0]                   # (30, 10), (100, 10): never measured
+    holds, why = limit(100, 10)                  # on a grid point never measured
+    assert not holds and why.endswith('not measured at R/Δx 10 '
+                                      '(docs/benchmarks/ratio_sweep.md)')
+    holds, why = limit(30, 5)                    # the cell's corner (10, 10) misses first
+    assert not holds and 'Laplace error 0.03' in why
 
 
 def test_outside_the_grid_nothing_was_measured():

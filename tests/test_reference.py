@@ -126,6 +126,15 @@ def test_layered_channel_decay_rate_is_the_one_fluid_rate_and_solves_the_matchin
     lam = layered_poiseuille_decay_rate(a, a + b, rho1, mu1, rho2, mu2)
     k1, k2 = math.sqrt(lam * rho1 / mu1), math.sqrt(lam * rho2 / mu2)
     assert abs(mu1 * k1 / math.tan(k1 * a) + mu2 * k2 / math.tan(k2 * b)) < 1e-8 * mu1 / a
-    # slower than the lower layer between two walls (π²ν1/a²), faster than it between a
-    # wall and a free surface ((π/2)²ν1/a²)
-    assert 0.25 * math.pi ** 2 * mu1 / rho1 / a ** 2 < lam < math.pi ** 2 * mu1 / rho1 / a ** 2
+    # against a finite-difference eigenvalue of ρλu = −(μu')' (μ at the half nodes, the
+    # interface on one), independent of the matching condition: second order in Δ
+    n = 1201
+    dy = (a + b) / n
+    y = dy * np.arange(1, n)
+    mid = dy * (np.arange(n) + 0.5)
+    mu = np.where(mid < a, mu1, mu2)
+    rho = np.where(y < a, rho1, rho2)
+    k = (np.diag(mu[:-1] + mu[1:]) - np.diag(mu[1:-1], 1) - np.diag(mu[1:-1], -1)) / dy ** 2
+    s = 1 / np.sqrt(rho)
+    lam_fd = np.linalg.eigvalsh(s[:, None] * k * s[None, :])[0]
+    assert lam == pytest.approx(lam_fd, rel=1e-4)

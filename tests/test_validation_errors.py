@@ -129,7 +129,8 @@ def test_duplicate_names_and_no_phases():
     ('static_drop', ['--density-ratio', '3'],
      r"--density-ratio 3, --viscosity-ratio 1 is outside the range measured to meet the "
      r"case's goals \(measured at --density-ratio 10, --viscosity-ratio 1\): Laplace error"),
-    ('rayleigh_taylor', ['--atwood', '0.5'], r'ρ_h/ρ_l \(from --atwood\) 3, --viscosity-ratio 1'),
+    ('rayleigh_taylor', ['--linear', '--atwood', '0.5'],
+     r'ρ_h/ρ_l \(from --atwood\) 3, --viscosity-ratio 1'),
     ('layered_poiseuille', ['--mu2', '0.01'], r'ρ1/ρ2 1, μ1/μ2 100 is outside'),
     ('static_drop', ['--scheme', 'isph', '--walls'], r'periodic box on the CPU \(got --walls\)'),
     ('static_drop', ['--scheme', 'isph', '--opencl'], 'periodic box on the CPU'),

@@ -55,6 +55,11 @@ class CoalescingBubbles(RisingBubble):
         x = 0.5 * self.width
         return [(x, self.yc0), (x, self.yc0 + 2 * self.radius * self.separation)]
 
+    def sweep_point(self):
+        # swept with its own Eo and Mo (the defaults)
+        return (self.case_name, self.ratio, self.mu_ratio,
+                ('--density-ratio', '--viscosity-ratio'))
+
     def case_parameters(self):
         return dict(super().case_parameters(), separation=self.separation)
 

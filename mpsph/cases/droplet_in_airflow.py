@@ -69,8 +69,10 @@ class DropletInAirflow(SessileDrop):
         # the air's c0 is mach × U; the liquid's is that over c_ratio
         self.c0 = self.mach_factor * self.U / self.c_ratio
 
+    swept = False            # not in the ratio sweep (the sessile drop's range is not its)
+
     def sweep_point(self):
-        return None          # not in the ratio sweep (the sessile drop's range is not its)
+        return None
 
     def case_parameters(self):
         p = super().case_parameters()

@@ -12,8 +12,9 @@ mixing: the fraction of particles more than 2h on the wrong side of the interfac
 ``--jitter`` starts the particles off the lattice (each displaced by a uniform random
 ±jitter·Δx), which is not a discrete equilibrium: the layers must settle.
 
-A stability test: whether the layers stay at rest depends on the pressure term and the
-background pressure (measured: ``docs/benchmarks/stability.md``, "The tank at rest").
+A stability test: with WCSPH whether the layers stay at rest depends on the pressure term
+and the background pressure (measured: ``docs/benchmarks/stability.md``, "The tank at
+rest"); the ISPH default holds them at every ratio swept (``docs/benchmarks/ratio_sweep.md``).
 
 Schemes (``--scheme``): ``isph`` (default: the projection with both layers in one
 array, at rest at every density ratio from 1 to 1000 and air over water) and ``wcsph``
@@ -29,8 +30,9 @@ operator: an orthogonal projection, which keeps the jittered 1:1 layers at rest 
 √(gH), where the Cummins–Rudman Laplacian of ``approximate`` leaves 1.7e-3 with equal
 viscosities and 0.26 with μ ratio 100; ``docs/benchmarks/stability.md``).
 
-Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100,
-c0 = 10 √(gH) in the heavy fluid and equal stiffness ρ0c²/γ in the light one.
+Defaults: H = 1, g = 1, ρ1 = 1, ratio 10, μ1 = 0.01, μ2 = μ1/100; with WCSPH c0 = 10 √(gH)
+in the heavy fluid and equal stiffness ρ0c²/γ in the light one, the masses from the
+inverse equation of state.
 ``--nx`` is particles across H.
 """
 import math
@@ -52,13 +54,15 @@ def hydrostatic_pressure(y, H, a, rho1, rho2, g):
 
 
 class HydrostaticTank(PeriodicChannelCase):
+    swept = True
     case_name = 'hydrostatic_tank'
     title = 'Two layers at rest under gravity, heavy under light (walls, 2D)'
     nx_default = 20
     nx_help = 'particles across the height H'
     nx_range = (6, 400)
     history_every = 50
-    mpi_hint = 'run it with --closed on several ranks, or serially or on a GPU'
+    mpi_hint = ('run it serially, or on several ranks with --scheme wcsph --closed '
+                '--density-ratio 1 (the WCSPH layers hold at 1:1 only)')
 
     def add_case_options(self, group):
         group.add_argument('--height', type=float, default=1.0, help='Height H.')
@@ -74,7 +78,8 @@ class HydrostaticTank(PeriodicChannelCase):
         group.add_argument('--t-end', type=float, default=2.0, dest='t_end',
                            help='End time (sqrt(H/g) = 1 at the default H and g).')
         group.add_argument('--closed', action='store_true', default=False,
-                           help='Side walls instead of periodicity in x (MPI runs need it).')
+                           help='Side walls instead of periodicity in x (MPI runs need it, '
+                                'with --scheme wcsph).')
         group.add_argument('--jitter', type=float, default=0.0,
                            help='Start off the lattice: each fluid particle displaced by a '
                                 'uniform random ±jitter·Δx in x and y (seeded), 0..0.3.')

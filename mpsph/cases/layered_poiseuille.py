@@ -25,6 +25,7 @@ from mpsph.checks import check_positive, check_range
 
 
 class LayeredPoiseuille(PeriodicChannelCase):
+    swept = True
     case_name = 'layered_poiseuille'
     title = 'Two-layer channel flow, mu1/mu2 = 10: profile vs exact (walls, 2D)'
     nx_default = 20
@@ -95,7 +96,7 @@ class LayeredPoiseuille(PeriodicChannelCase):
         # The viscous Laplacian needs a well-sampled kernel: on a lattice the
         # quintic spline at h = dx has a 0.07 % moment error against 0.8 % for
         # the scheme's default Wendland C2 at h = 1.5 dx (L_inf 1.6 % vs 3.4 %
-        # at nx = 20). Explicit --kernel/--hdx options win.
+        # at nx = 20, measured to the former end time). Explicit --kernel/--hdx options win.
         if self.options.kernel is None:
             kw['kernel'] = 'QuinticSpline'
         if self.options.hdx is None:

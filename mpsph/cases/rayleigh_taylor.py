@@ -88,6 +88,7 @@ def fit_growth(t, a, a_max):
 
 
 class RayleighTaylor(MpsphCase):
+    swept = True
     case_name = 'rayleigh_taylor'
     title = 'Rayleigh–Taylor instability: Grenier 2009 shapes or the linear growth rate (2D)'
     nx_default = 128
@@ -172,7 +173,10 @@ class RayleighTaylor(MpsphCase):
                 f"{0.2 / (2 * math.pi):.4f} W; got {self.amplitude:g})")
 
     def sweep_point(self):
-        # the sweep's density ratio ρ_h/ρ_l = (1 + A)/(1 − A)
+        # swept with --linear, against the linear growth rate (the nonlinear scenes have no
+        # reference); the sweep's density ratio ρ_h/ρ_l = (1 + A)/(1 − A)
+        if not self.linear:
+            return None
         return ('rayleigh_taylor', (1 + self.atwood) / (1 - self.atwood), self.nu_ratio,
                 ('ρ_h/ρ_l (from --atwood)', '--viscosity-ratio'))
 

@@ -74,6 +74,7 @@ def acoustic_period(p):
 
 
 class RisingBubble(MpsphCase):
+    swept = True
     case_name = 'rising_bubble'
     title = 'Rising bubble, Hysing et al. 2009 case 1 or given (Eo, Mo) (walls, 2D)'
     nx_default = 40
@@ -162,6 +163,10 @@ class RisingBubble(MpsphCase):
             and p['side_walls'] == 'slip')
 
     def sweep_point(self):
+        # swept with Hysing's σ and μ (no --eo): an Eötvös–Morton bubble is another scene
+        # (the Bhaga & Weber bubbles at 1000:1, validated on their own: docs/validation)
+        if self.options.eo is not None:
+            return None
         return (self.case_name, self.ratio, self.mu_ratio,
                 ('--density-ratio', '--viscosity-ratio'))
 

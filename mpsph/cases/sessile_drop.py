@@ -80,6 +80,7 @@ N_OUTPUTS = 20
 
 
 class SessileDrop(MpsphCase):
+    swept = True
     case_name = 'sessile_drop'
     title = 'Sessile drop: contact angle, height, base vs circular cap / Young-Laplace (2D)'
     nx_default = 20
@@ -129,11 +130,12 @@ class SessileDrop(MpsphCase):
                            help='Liquid density ρ_L.')
         group.add_argument('--ohnesorge', type=float, default=d['ohnesorge'],
                            help='Oh = μ_L/√(ρ_L σ R0), 1e-3..10: sets μ_L.')
+        measured = MEASURED if self.swept else '.'
         group.add_argument('--density-ratio', type=float, default=d['density_ratio'],
                            dest='density_ratio',
-                           help='ρ_L/ρ_G, 1..1e4' + MEASURED)
+                           help='ρ_L/ρ_G, 1..1e4' + measured)
         group.add_argument('--viscosity-ratio', type=float, default=d['viscosity_ratio'],
-                           dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4' + MEASURED)
+                           dest='viscosity_ratio', help='μ_L/μ_G, 1e-2..1e4' + measured)
         group.add_argument('--mach-factor', type=float, default=10.0, dest='mach_factor',
                            help='Liquid c0 over max(√(σ/(ρ_L R0)), √(g R0)), 1..1000.')
         group.add_argument('--c-ratio', type=float, default=None, dest='c_ratio',

@@ -34,6 +34,7 @@ from mpsph.schemes import ISPHProjectionScheme, Phase, ThetaWCSPHScheme, choose_
 
 
 class StaticDrop(PeriodicDropCase):
+    swept = True
     case_name = 'static_drop'
     title = 'Static drop: Laplace jump and spurious currents (periodic, 2D)'
     nx_default = 20

@@ -58,3 +58,34 @@ def test_a_case_refuses_exactly_the_points_where_it_misses_its_goals(case, tmp_p
         else:
             assert why is not None and '--outside-measured-range' in why, point
         assert row.get('refused') == why, 'the JSON is not marked: ratio_sweep.py limits'
+
+
+def test_each_sweep_is_the_one_its_case_names_and_has_data(tmp_path):
+    """A sweep's runs report their own sweep (a misnamed one would refuse nothing)."""
+    from tests.cases.test_cases_run import configured_case
+    mod = script('ratio_sweep')
+    with open(os.path.join(ROOT, 'mpsph', 'measured_ranges.json')) as f:
+        ranges = json.load(f)
+    for key, (label, base, options, goals) in mod.CASES.items():
+        r, m = mod.grid(key)[0][0], mod.grid(key)[1][0]
+        app = configured_case(mod.case_name(key), base + options(r, m) +
+                              ['--outside-measured-range'], tmp_path)
+        sweep, r_app, m_app, names = app.sweep_point()
+        assert sweep == key and sweep in ranges, key
+        assert (r_app, m_app) == (pytest.approx(r, rel=1e-12), m), key
+
+
+def test_every_default_and_validation_variant_is_within_its_measured_range(tmp_path):
+    """The cases' defaults and the plan's variants run without the override, but those
+    that name it (the rows that show a form where it fails)."""
+    from mpsph.plan import PLAN
+    mod = script('ratio_sweep')
+    for case, (variants, resolutions, keys) in sorted(PLAN.items()):
+        for label, extra in [('defaults', [])] + list(variants):
+            args = ['--nx', str(resolutions[0])] + list(extra)
+            why = mod.refusal(case, [a for a in args if a != '--outside-measured-range'],
+                              str(tmp_path))
+            if '--outside-measured-range' in extra:
+                assert why is not None, (case, label)
+            else:
+                assert why is None, (case, label, why)

@@ -16,8 +16,7 @@ def test_he_chen_zhang_scene_periodic_4w_box_cosine(tmp_path):
     """Tryggvason 1988 / He, Chen & Zhang 1999: a 4W-high periodic box, the interface
     y = 2W + 0.1W cos(2πx/W), heavy above."""
     app, pa = arrays(tmp_path, ['--aspect', '4', '--sides', 'periodic', '--perturbation',
-                                'cosine', '--amplitude', '0.1', '--atwood', '0.5',
-                                '--outside-measured-range'])
+                                'cosine', '--amplitude', '0.1', '--atwood', '0.5'])
     assert app.periodic_box() == dict(xmin=0, xmax=1.0, periodic_in_x=True)
     heavy, light, wall = pa['heavy'], pa['light'], pa['wall']
     fluid_y = np.r_[heavy.y, light.y]
