@@ -239,28 +239,20 @@ def classify(row):
 
 def refusal(key, args, tmp):
     """The case's own refusal of ``args`` without ``--outside-measured-range`` (its
-    ``mpsph: error`` line), or None where it would run them: the option parsing alone,
-    in this process, stopped before the code generation."""
-    import pysph.sph.acceleration_eval as ae
+    ``mpsph: error`` line), or None where its options pass: PySPH's command-line
+    processing alone, in this process (the case consumes its options and checks its
+    measured limits there; no particles, no code generation)."""
     from mpsph.cases import load_case
     from mpsph.checks import ParameterError
     from mpsph.cli import error_line
-
-    class Accepted(Exception):
-        pass
-
-    def accepted(*a, **k):
-        raise Accepted
-    init, ae.AccelerationEval.__init__ = ae.AccelerationEval.__init__, accepted
+    app = load_case(case_name(key))()
+    app.set_args(list(args) + ['-d', tmp, '-q'])
     try:
-        load_case(case_name(key))().setup(list(args) + ['-d', tmp, '-q'])
+        app._parse_command_line(force=True)
+        app._process_command_line()
     except ParameterError as exc:
         return error_line(exc)
-    except Accepted:
-        return None
-    finally:
-        ae.AccelerationEval.__init__ = init
-    raise AssertionError(f'{key} {args}: set up without reaching the code generation')
+    return None
 
 
 RANGES = os.path.join(os.path.dirname(os.path.dirname(doc_tables.DOCS)), 'mpsph',
